@@ -1,6 +1,7 @@
 #pragma once
 // What a node's equation calls: a block model, a program f(args) -> value. Blocks are pure: they
 // read their arguments and return the output; the engine owns commit and scheduling.
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -12,6 +13,20 @@
 namespace mvl {
 
 class Domain;
+
+// Fast evaluators (compiled tables, bit-parallel words) need no virtual call for a block that
+// computes a plain Boolean function. The engine knows these functions, not the gates: a model
+// says which one it computes and over which encoding of its domains.
+enum class BoolOp : std::uint8_t { none, buf, inv, and_, nand, or_, nor, xor_, xnor };
+enum class BoolEncoding : std::uint8_t {
+  binary,      // every domain 2-valued, code 0 = false, 1 = true; xor = odd parity
+  four_state,  // codes 0 false, 1 true, 2 unknown, 3 high impedance read as unknown: the Kleene
+               // extension of the function (IEEE 1364 gate tables); the result is never 3
+};
+struct BoolForm {
+  BoolOp op = BoolOp::none;
+  BoolEncoding encoding = BoolEncoding::binary;
+};
 
 class Block {
  public:
@@ -27,6 +42,8 @@ class Block {
   virtual std::optional<std::string> failure(std::span<const Value> args) const {
     return std::nullopt;
   }
+  // The Boolean function this block computes, when it is one (op none otherwise).
+  virtual BoolForm bool_form() const { return {}; }
 };
 
 // A parameter as written in the netlist (a number, a value name); the factory interprets it.

@@ -21,6 +21,28 @@ namespace {
 
 enum class GateOp { buf, inv, and_, or_, nand, nor, xor_, xnor };
 
+BoolOp bool_op(GateOp op) {
+  switch (op) {
+    case GateOp::buf:
+      return BoolOp::buf;
+    case GateOp::inv:
+      return BoolOp::inv;
+    case GateOp::and_:
+      return BoolOp::and_;
+    case GateOp::or_:
+      return BoolOp::or_;
+    case GateOp::nand:
+      return BoolOp::nand;
+    case GateOp::nor:
+      return BoolOp::nor;
+    case GateOp::xor_:
+      return BoolOp::xor_;
+    case GateOp::xnor:
+      return BoolOp::xnor;
+  }
+  return BoolOp::none;
+}
+
 class BinaryGate final : public Block {
  public:
   explicit BinaryGate(GateOp op) : op_(op) {}
@@ -45,6 +67,7 @@ class BinaryGate final : public Block {
     }
     return 0;
   }
+  BoolForm bool_form() const override { return {bool_op(op_), BoolEncoding::binary}; }
 
  private:
   static Value all(std::span<const Value> a) {
@@ -72,8 +95,9 @@ class BinaryGate final : public Block {
 template <bool Negate>
 class FoldGate final : public Block {
  public:
-  FoldGate(const LogicSystem& s, LogicOp op)
-      : k_(s.size()),
+  FoldGate(const LogicSystem& s, LogicOp op, BoolForm form)
+      : form_(form),
+        k_(s.size()),
         table_(s.table(op).data()),
         with_identity_(table_ + s.identity(op) * s.size()),
         not_(s.not_table().data()) {}
@@ -83,8 +107,10 @@ class FoldGate final : public Block {
     if constexpr (Negate) acc = not_[acc];
     return acc;
   }
+  BoolForm bool_form() const override { return form_; }
 
  private:
+  BoolForm form_;
   Value k_;
   const std::uint8_t* table_;
   const std::uint8_t* with_identity_;  // the table's row of the identity
@@ -108,23 +134,26 @@ const LogicSystem* common_system(const BlockSpec& spec) {
 }
 
 std::unique_ptr<Block> system_gate(const LogicSystem& s, GateOp op) {
+  // Verilog's tables are the Kleene extension of the Boolean gates with z read as x.
+  const BoolForm form =
+      s.name() == "verilog4" ? BoolForm{bool_op(op), BoolEncoding::four_state} : BoolForm{};
   switch (op) {
     case GateOp::buf:
-      return std::make_unique<MapBlock>(s.buf_table());
+      return std::make_unique<MapBlock>(s.buf_table(), form);
     case GateOp::inv:
-      return std::make_unique<MapBlock>(s.not_table());
+      return std::make_unique<MapBlock>(s.not_table(), form);
     case GateOp::and_:
-      return std::make_unique<FoldGate<false>>(s, LogicOp::and_);
+      return std::make_unique<FoldGate<false>>(s, LogicOp::and_, form);
     case GateOp::nand:
-      return std::make_unique<FoldGate<true>>(s, LogicOp::and_);
+      return std::make_unique<FoldGate<true>>(s, LogicOp::and_, form);
     case GateOp::or_:
-      return std::make_unique<FoldGate<false>>(s, LogicOp::or_);
+      return std::make_unique<FoldGate<false>>(s, LogicOp::or_, form);
     case GateOp::nor:
-      return std::make_unique<FoldGate<true>>(s, LogicOp::or_);
+      return std::make_unique<FoldGate<true>>(s, LogicOp::or_, form);
     case GateOp::xor_:
-      return std::make_unique<FoldGate<false>>(s, LogicOp::xor_);
+      return std::make_unique<FoldGate<false>>(s, LogicOp::xor_, form);
     case GateOp::xnor:
-      return std::make_unique<FoldGate<true>>(s, LogicOp::xor_);
+      return std::make_unique<FoldGate<true>>(s, LogicOp::xor_, form);
   }
   return nullptr;
 }

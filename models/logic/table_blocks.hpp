@@ -10,14 +10,17 @@
 
 namespace mvl::logic {
 
-// f(x) = table[x].
+// f(x) = table[x]; `form` when the table is a known Boolean function (Block::bool_form).
 class MapBlock final : public Block {
  public:
-  explicit MapBlock(std::span<const std::uint8_t> table) : table_(table.begin(), table.end()) {}
+  explicit MapBlock(std::span<const std::uint8_t> table, BoolForm form = {})
+      : table_(table.begin(), table.end()), form_(form) {}
   Value eval(std::span<const Value> a) const override { return table_[a[0]]; }
+  BoolForm bool_form() const override { return form_; }
 
  private:
   std::vector<std::uint8_t> table_;
+  BoolForm form_;
 };
 
 // f(x, y) = table[x * k + y], x of k values.
