@@ -11,7 +11,7 @@ CMAKE_FLAGS ?=
 # Debian 12 packages the build and the tests need.
 PACKAGES := g++ cmake pkg-config python3 yosys \
             libboost-graph-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev \
-            libcli11-dev nlohmann-json3-dev libeigen3-dev libedit-dev clang-format
+            libcli11-dev nlohmann-json3-dev libeigen3-dev libedit-dev clang-format gtkwave
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
