@@ -15,7 +15,7 @@ PACKAGES := g++ cmake pkg-config python3 yosys \
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: deps configure build demo test test-slow test-asan format format-check tidy bench bench-iscas clean
+.PHONY: deps configure build demo test test-slow test-asan format format-check tidy bench bench-scale bench-iteration bench-iscas clean
 
 deps:
 	@missing=$$(for p in $(PACKAGES); do \
@@ -65,15 +65,36 @@ TIDY_FILES = $(shell git ls-files 'engine/*.cpp' 'models/*.cpp' 'netlists/*.cpp'
 tidy: build
 	clang-tidy -p $(BUILD) --quiet $(TIDY_FILES)
 
-bench: build
+bench-iteration: build
 	$(BUILD)/bin/iteration_methods --benchmark_min_time=0.2
+
+# The whole comparison in one run (bench/README.md, "compare_engines.py"): mvlsim --engine scalar
+# and parallel, Icarus Verilog and Verilator on the peers' circuits, stimulus and checksum;
+# writes bench/results.md (generated). Needs ../shared.   make bench BENCH_ARGS="--circuits c432"
+BENCH_ARGS ?=
+bench:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
+	cmake -S . -B $(BUILD_RELEASE) -DCMAKE_BUILD_TYPE=Release -DMVLSIM_BENCH=OFF -DMVLSIM_WERROR=ON \
+	  "-DCMAKE_CXX_FLAGS=-Wno-error=restrict -Wno-error=maybe-uninitialized" $(CMAKE_FLAGS)
+	cmake --build $(BUILD_RELEASE) --target mvlsim -j $(JOBS)
+	python3 bench/compare_engines.py --mvlsim $(BUILD_RELEASE)/bin/mvlsim $(BENCH_ARGS)
+
+# Generated netlists of 10^3 to 10^7 gates (bench/bench_scale.py): load time, bytes per gate,
+# vectors/s; writes bench/results-scale.md. Slow (the 10^7 netlist is about 250 MB of text).
+BENCH_SCALE_ARGS ?=
+bench-scale:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
+	cmake -S . -B $(BUILD_RELEASE) -DCMAKE_BUILD_TYPE=Release -DMVLSIM_BENCH=ON -DMVLSIM_WERROR=ON \
+	  "-DCMAKE_CXX_FLAGS=-Wno-error=restrict -Wno-error=maybe-uninitialized" $(CMAKE_FLAGS)
+	cmake --build $(BUILD_RELEASE) --target scale_load -j $(JOBS)
+	python3 bench/bench_scale.py --scale-load $(BUILD_RELEASE)/bin/scale_load $(BENCH_SCALE_ARGS)
 
 # mvlsim run beside Icarus Verilog on the ISCAS circuits (bench/README.md); needs ../shared.
 # Not part of `make test`: its extra Debian packages are in BENCH_PACKAGES, installed here only.
 # Release build of its own; GCC 12 gives -Wrestrict and -Wmaybe-uninitialized false positives at
 # -O3 in libstdc++ string code, so those two stay warnings in this build.
 #   make bench-iscas BENCH_ISCAS_ARGS=--quick
-BENCH_PACKAGES   := iverilog
+BENCH_PACKAGES   := iverilog verilator valgrind
 BUILD_RELEASE    ?= build-release
 BENCH_ISCAS_ARGS ?=
 

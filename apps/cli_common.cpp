@@ -63,6 +63,14 @@ void add_file_options(CLI::App& app, NetworkOptions& options) {
   app.add_flag("--json", options.json, "Print the result as one JSON object on stdout");
 }
 
+void add_method_option(CLI::App& app, std::string& method) {
+  app.add_option("--method", method,
+                 "Trace: levelized, simple, event, seidel, seidel:x3,x1,..., ranked or "
+                 "trace:{x3}{x4,x5}{x6}")
+      ->type_name("METHOD")
+      ->capture_default_str();
+}
+
 void add_network_options(CLI::App& app, NetworkOptions& options) {
   add_file_options(app, options);
   add_assignment_option(app, "--set", options.sets,

@@ -28,6 +28,8 @@ struct NetworkOptions {
 void add_file_options(CLI::App& app, NetworkOptions& options);
 // The same and --set.
 void add_network_options(CLI::App& app, NetworkOptions& options);
+// --method METHOD: the trace of solve, run and repl (engine/iterate/trace.hpp, Trace::parse).
+void add_method_option(CLI::App& app, std::string& method);
 
 // An option taking NAME=VALUE items, repeatable and comma-separated ("--set a=1,b=0 --set c=1").
 // `also_allowed` is a single word accepted besides assignments ("first" for --init), or "".

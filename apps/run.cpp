@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -16,30 +17,21 @@
 
 #include "apps/cli_common.hpp"
 #include "apps/command.hpp"
+#include "apps/engine_choice.hpp"
 #include "apps/output.hpp"
+#include "apps/version.hpp"
 #include "engine/iterate/trace.hpp"
 #include "engine/simulate/output_checksum.hpp"
+#include "engine/simulate/output_sampler.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "engine/simulate/stimulus.hpp"
 #include "engine/structure/structure.hpp"
+#include "engine/waveform/vcd_writer.hpp"
 
 namespace mvl::cli {
 namespace {
 
 enum class OnOscillation { stop, x, keep };
-
-// The sampled outputs of one tact: one character per output when every value name is one
-// character (the peers' PO strings), else the names separated by spaces.
-std::string output_string(const Network& net, const State& state) {
-  std::string s;
-  bool single = true;
-  for (VarId o : net.outputs()) single = single && net.format(o, state[o.index()]).size() == 1;
-  for (VarId o : net.outputs()) {
-    if (!single && !s.empty()) s += ' ';
-    s += net.format(o, state[o.index()]);
-  }
-  return s;
-}
 
 std::optional<std::string> read_file(const std::string& path, Diagnostics& diags) {
   std::ifstream in(path, std::ios::binary);
@@ -63,11 +55,7 @@ class Run final : public Command {
                    "Tacts to run (default: every stimulus line; needed when there are no inputs)")
         ->check(CLI::NonNegativeNumber)
         ->type_name("N");
-    app.add_option("--method", method_,
-                   "Trace: simple, event, seidel, seidel:x3,x1,..., ranked or "
-                   "trace:{x3}{x4,x5}{x6}")
-        ->type_name("METHOD")
-        ->capture_default_str();
+    add_method_option(app, method_);
     app.add_option("--limit", iteration_.change_limit,
                    "Changes of one variable within a tact after which it is an oscillation")
         ->check(CLI::Range(std::uint32_t{1}, std::numeric_limits<std::uint32_t>::max()))
@@ -83,8 +71,23 @@ class Run final : public Command {
         ->type_name("stop|x|continue");
     app.add_flag("--zero-registers", zero_registers_,
                  "Registers without an initial value start at 0 (the first value), not at X");
+    app.add_flag("--active-structure", active_structure_,
+                 "Recompute the structure of the active graph (ranks, cut) when it changes and "
+                 "solve each tact by its ranks");
     app.add_flag("--checksum", checksum_,
                  "Print the peers' output checksum instead of the outputs of every tact");
+    app.add_option("--vcd", vcd_file_, "Write a VCD waveform of every input, node and register")
+        ->type_name("FILE");
+    app.add_flag("--vcd-steps", vcd_.steps,
+                 "In the VCD, also the iteration steps inside each tact (one time unit each)");
+    app.add_option("--vcd-timescale", vcd_.timescale, "The VCD's $timescale")
+        ->type_name("1|10|100 s|ms|us|ns|ps|fs")
+        ->capture_default_str();
+    app.add_option("--vcd-tact-time", vcd_.tact_time, "VCD time units per tact")
+        ->check(CLI::PositiveNumber)
+        ->type_name("N")
+        ->capture_default_str();
+    add_engine_options(app, engine_);
   }
 
   int run(Io& io) override {
@@ -117,21 +120,48 @@ class Run final : public Command {
                                     tacts, stim->tacts()));
       return rep.fail();
     }
+    // The engine (apps/engine_choice.hpp): the parallel one runs the tacts here and returns.
+    RunSettings settings{checksum_,
+                         zero_registers_,
+                         method_ == "event" || method_ == "levelized",
+                         iteration_.change_limit,
+                         tacts_.has_value(),
+                         vcd_file_.empty() ? "" : "--vcd"};
+    if (auto done =
+            run_with_chosen_engine(engine_, settings, *net, stim ? &*stim : nullptr, tacts, rep))
+      return *done;
     // 2. The trace.
     std::optional<Structure> structure;
     if (method_.rfind("ranked", 0) == 0) structure = Structure::compute(*net);
     auto trace = Trace::parse(method_, *net, structure ? &*structure : nullptr, rep.diags());
     if (!trace || rep.diags().has_errors()) return rep.fail();
-    // 3. The tact loop: settle, sample, clock.
+    // 3. The waveform, opened before anything is simulated: a file that cannot be written is an
+    // error now, not after the run.
+    std::unique_ptr<VcdWriter> vcd;
+    if (!vcd_file_.empty()) {
+      vcd_.scope = std::filesystem::path(options_.file).stem().string();
+      if (vcd_.scope.empty()) vcd_.scope = "top";
+      vcd_.version = std::string("mvlsim ") + kVersion;
+      vcd = VcdWriter::create(vcd_file_, *net, vcd_, rep.diags());
+      if (!vcd) return rep.fail();
+      iteration_.observer = vcd->step_observer();
+    }
+    auto sample = [&](std::uint64_t t, const State& state) {
+      if (vcd) vcd->sample(t, state);
+    };
+    // 4. The tact loop: settle, sample, clock.
     Simulator sim(*net, std::move(*trace), iteration_);
     sim.reset(zero_registers_);
+    sim.set_active_structure(active_structure_);
     OutputChecksum sum;
+    OutputSampler sampler(*net);
     Json outputs = Json::array();
     std::uint64_t oscillations = 0;
     for (std::uint64_t t = 0; t < tacts; ++t) {
       const IterationResult& r = sim.settle(stim ? stim->tact(t) : std::span<const Value>{});
       if (r.status == IterationStatus::failure) {
-        rep.diags().add(failure_diagnostic(*net, r, fmt::format("tact {}: ", t)));
+        sample(t, r.state);
+        rep.add(failure_report(*net, r, fmt::format("tact {}: ", t), Json{{"tact", t}}));
         return rep.fail();
       }
       if (r.status == IterationStatus::oscillation) {
@@ -145,39 +175,59 @@ class Run final : public Command {
         const bool forced = on_oscillation_ == OnOscillation::x && sim.force_unknown(r.oscillating);
         if (forced && sim.resettle().status != IterationStatus::solved) {
           const IterationResult& again = sim.last();
+          sample(t, again.state);
           if (again.status == IterationStatus::failure) {
-            rep.diags().add(failure_diagnostic(*net, again, fmt::format("tact {}: ", t)));
+            rep.add(failure_report(*net, again, fmt::format("tact {}: ", t), Json{{"tact", t}}));
             return rep.fail();
           }
-          rep.diags().error(
-              codes::kOscillation, {},
+          rep.add(oscillation_diagnostic(
+              *net, make_oscillation_report(*net, again, iteration_),
               fmt::format("tact {}: no solution even with the oscillating nodes at X: {} still "
                           "changing",
-                          t, join_names(*net, again.oscillating)));
+                          t, join_names(*net, again.oscillating)),
+              Json{{"tact", t}}));
           return rep.fail();
         }
         if (on_oscillation_ == OnOscillation::stop ||
             (on_oscillation_ == OnOscillation::x && !forced)) {
-          rep.diags().error(codes::kOscillation, {}, what,
-                            on_oscillation_ == OnOscillation::x
-                                ? std::vector<std::string>{"a domain of these nodes has no X value"}
-                                : std::vector<std::string>{});
+          sample(t, r.state);
+          auto d = oscillation_diagnostic(*net, make_oscillation_report(*net, r, iteration_), what,
+                                          Json{{"tact", t}});
+          if (on_oscillation_ == OnOscillation::x)
+            d.diagnostic.notes.push_back("a domain of these nodes has no X value");
+          rep.add(std::move(d));
           return rep.fail();
         }
       }
-      std::string po = output_string(*net, sim.state());
-      if (checksum_)
-        sum.add(po);
-      else if (rep.json())
-        outputs.push_back(po);
-      else
-        rep.out() << t << " " << po << "\n";
+      sample(t, sim.state());
+      // The sampled outputs (engine/simulate/output_sampler.hpp): names formatted once, the text
+      // built in a reused buffer, and no text at all for a checksum of one-character names.
+      if (checksum_ && sampler.foldable()) {
+        sampler.fold(sim.state(), sum);
+      } else {
+        const std::string& po = sampler.sample(sim.state());
+        if (checksum_)
+          sum.add(po);
+        else if (rep.json())
+          outputs.push_back(po);
+        else
+          rep.out() << t << " " << po << "\n";
+      }
       if (!sim.clock()) {
-        rep.diags().add(failure_diagnostic(*net, sim.last(), fmt::format("tact {}, clock: ", t)));
+        rep.add(failure_report(*net, sim.last(), fmt::format("tact {}, clock: ", t),
+                               Json{{"tact", t}, {"clock", true}}));
         return rep.fail();
       }
     }
-    // 4. Report.
+    if (vcd) {
+      vcd->close();
+      if (!vcd->good()) {
+        rep.diags().error(codes::kVcd, SourceLoc{vcd_file_},
+                          "cannot write VCD file: a write failed (disk full?)");
+        return rep.fail();
+      }
+    }
+    // 5. Report.
     if (rep.json()) {
       Json j;
       j["status"] = "ok";
@@ -189,6 +239,8 @@ class Run final : public Command {
       j["oscillations"] = oscillations;
       j["steps"] = sim.steps();
       j["evaluations"] = sim.evaluations();
+      if (sim.active_structure())
+        j["structure_recomputations"] = sim.active_structure()->recomputations();
       rep.print(j);
     } else if (checksum_) {
       rep.out() << sum.hex() << "\n";
@@ -200,11 +252,15 @@ class Run final : public Command {
   NetworkOptions options_;
   std::string stimulus_;
   std::optional<std::uint64_t> tacts_;
-  std::string method_ = "event";
+  std::string method_ = "levelized";
   IterationOptions iteration_;
   OnOscillation on_oscillation_ = OnOscillation::stop;
   bool checksum_ = false;
   bool zero_registers_ = false;
+  bool active_structure_ = false;
+  std::string vcd_file_;
+  VcdOptions vcd_;
+  EngineRequest engine_;
 };
 
 const CommandRegistrar<Run> registrar("run", "Simulate tact by tact under a stimulus file");

@@ -36,11 +36,7 @@ class Solve final : public Command {
  public:
   void setup(CLI::App& app) override {
     add_network_options(app, options_);
-    app.add_option("--method", method_,
-                   "Trace: simple, event, seidel, seidel:x3,x1,..., ranked or "
-                   "trace:{x3}{x4,x5}{x6}")
-        ->type_name("METHOD")
-        ->capture_default_str();
+    add_method_option(app, method_);
     add_assignment_option(app, "--init", init_,
                           "Start values of nodes (unlisted nodes start at the first value of "
                           "their domain); 'first' = all at the first value",
@@ -74,14 +70,23 @@ class Solve final : public Command {
     IterationResult r = Iterator(*net, std::move(*trace), iteration_).run(std::move(*start));
     // 5. Report.
     bool solved = r.status == IterationStatus::solved;
-    if (r.status == IterationStatus::oscillation)
-      rep.diags().error(codes::kOscillation, {}, oscillation_message(*net, r, iteration_));
-    if (r.status == IterationStatus::failure) rep.diags().add(failure_diagnostic(*net, r, ""));
+    std::optional<OscillationReport> report;
+    if (r.status == IterationStatus::oscillation) {
+      report = make_oscillation_report(*net, r, iteration_);
+      rep.add(oscillation_diagnostic(*net, *report, oscillation_message(*net, r, iteration_)));
+    }
+    if (r.status == IterationStatus::failure) rep.add(failure_report(*net, r, ""));
     rep.flush();
-    if (rep.json())
-      rep.print(to_json(*net, r, method));
-    else
+    if (rep.json()) {
+      Json j = to_json(*net, r, method);
+      if (report) j["structural_cycle"] = names_json(*net, report->structural_cycle);
+      if (!solved) j["diagnostics"] = rep.diagnostics();
+      rep.print(j);
+    } else {
       print_text(rep.out(), *net, r, method);
+      if (report)
+        rep.out() << "structural cycle: " << cycle_path(*net, report->structural_cycle) << "\n";
+    }
     return solved ? kExitOk : kExitError;
   }
 

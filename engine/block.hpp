@@ -44,6 +44,39 @@ class Block {
   }
   // The Boolean function this block computes, when it is one (op none otherwise).
   virtual BoolForm bool_form() const { return {}; }
+
+  // Memory: internal state R_i beyond one value (a RAM's words), spec "The simulation
+  // algorithm". Only the next-state equation of a register may have memory (the builder checks
+  // it). The simulator owns the words: it fills them with initial_memory() at reset and changes
+  // them only at the tact boundary, through clock_memory(), which also gives the register its
+  // next value (a synchronous read port: within a tact the register and the words are fixed, so
+  // the iteration never sees the words). A user of the network that keeps no memory (analyses,
+  // other engines) gets eval(), which must compute the next value from the initial contents.
+  virtual std::size_t memory_words() const { return 0; }
+  virtual void initial_memory(std::span<Value> /*words*/) const {}
+  // At the tact boundary, from the settled arguments and the words: why this clock is refused (a
+  // forbidden combination: a write to an unknown address), or nullopt. Checked for every memory
+  // before anything changes.
+  virtual std::optional<std::string> memory_failure(std::span<const Value> /*args*/,
+                                                    std::span<const Value> /*words*/) const {
+    return std::nullopt;
+  }
+  // At the tact boundary, once every check passed: updates the words and returns the register's
+  // next value.
+  virtual Value clock_memory(std::span<const Value> args, std::span<Value> /*words*/) const {
+    return eval(args);
+  }
+
+  // Activity (spec "Choice of method", point 3): the arguments the output depends on for these
+  // argument values. active[i] = 0 says that, with the other arguments as they are, no value of
+  // argument i changes the output (the data of a disabled tri-state driver, the unselected data
+  // of a multiplexer), so the edge from it is not in the active structural graph of this state.
+  // A block that may say 0 returns true from conditional_args(); others are always all-active
+  // and cost nothing.
+  virtual bool conditional_args() const { return false; }
+  virtual void active_args(std::span<const Value> args, std::span<std::uint8_t> active) const {
+    for (std::size_t i = 0; i < args.size() && i < active.size(); ++i) active[i] = 1;
+  }
 };
 
 // A parameter as written in the netlist (a number, a value name); the factory interprets it.

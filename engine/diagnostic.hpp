@@ -42,6 +42,7 @@ inline constexpr const char* kUnknownFormat = "E024";    // no reader for the fi
 inline constexpr const char* kForbidden = "E030";        // a block refused its arguments
 inline constexpr const char* kConflict = "E031";         // drivers of a node conflict
 inline constexpr const char* kOscillation = "E032";      // no solution: still changing at the limit
+inline constexpr const char* kVcd = "E040";              // a VCD file cannot be written
 }  // namespace codes
 
 struct Diagnostic {

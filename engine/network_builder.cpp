@@ -204,6 +204,12 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
         // 4. The factory checks domains and parameters.
         net.blocks_[i] = kind->make(spec, diags);
         net.block_kinds_[i] = kind->name;
+        // Memory changes only at the tact boundary, so it belongs to a register (block.hpp).
+        if (net.blocks_[i] && net.blocks_[i]->memory_words() > 0 && v.kind != VarKind::state)
+          diags.error(codes::kUnsupported, eq.loc,
+                      fmt::format("'{}' keeps memory, so it is the next-state equation of a "
+                                  "register: write 'register {} = {}...'",
+                                  kind->name, v.name, kind->name));
       }
     }
     net.arg_begin_.push_back(static_cast<std::uint32_t>(net.arg_ids_.size()));

@@ -170,6 +170,13 @@ TraceConvergence converge_on(const Network& net, const StateCodec& codec, const 
 
 // The walkers evaluate the subsets of a static trace blindly: every entry must be a node.
 bool check_trace(const Network& net, const Trace& trace, Diagnostics& diags) {
+  // The levelized trace's pending set is part of its state, so its walk is not one over H(W, Q).
+  if (trace.kind() == TraceKind::levelized) {
+    diags.error(codes::kBadTrace, {},
+                "the convergence of the levelized trace from every start is not analysed; "
+                "'ranked' evaluates in the same order as a static trace");
+    return false;
+  }
   if (trace.dynamic()) return true;
   if (trace.period().empty()) {
     diags.error(codes::kBadTrace, {}, "the trace has no steps");

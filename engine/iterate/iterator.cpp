@@ -1,15 +1,35 @@
 // The iteration engine (spec "Iteration methods": generalized iteration with a trace). The
 // constructor flattens one period of the trace into CSR arrays and sizes every buffer once;
 // run() applies steps (iteration_run.cpp) until the run is solved or a variable passes the change
-// limit, and then hands over to the cycle detection (cycle_detect.cpp).
+// limit, and then hands over to the cycle detection (cycle_detect.cpp). The levelized trace has
+// its own engine (levelized_run.cpp), built here once with its compiled program.
 #include "engine/iterate/iterator.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 #include "engine/iterate/cycle_detect.hpp"
 #include "engine/iterate/iteration_run.hpp"
+#include "engine/iterate/levelized_run.hpp"
 
 namespace mvl {
+
+namespace {
+
+// Unique over the process, so that a result filled by another Iterator never passes for ours.
+std::uint64_t next_token() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
+}  // namespace
+
+Iterator::~Iterator() = default;
+Iterator::Iterator(Iterator&&) noexcept = default;
+
+const EvalProgram* Iterator::program() const {
+  return levelized_ ? &levelized_->program() : nullptr;
+}
 
 Iterator::Iterator(const Network& net, Trace trace, IterationOptions options)
     : net_(net), trace_(std::move(trace)), options_(options) {
@@ -39,6 +59,8 @@ Iterator::Iterator(const Network& net, Trace trace, IterationOptions options)
   pending_.reserve(widest);
   stamp_.assign(vars, 0);
   pending_stamp_.assign(vars, 0);
+  if (trace_.kind() == TraceKind::levelized)
+    levelized_ = std::make_unique<LevelizedRun>(net_, trace_.ranks(), options_);
 }
 
 IterationResult Iterator::run(State start) { return run_from(std::move(start), nullptr); }
@@ -54,6 +76,12 @@ IterationResult Iterator::run_from(State start, const std::span<const VarId>* ch
   r.changes.assign(net_.var_count(), 0);
   // Nothing to recompute (no nodes): the start is the solution, after 0 steps.
   if (cover_target_ == 0) return r;
+  if (levelized_) {
+    levelized_->clear_touched();
+    r.run_token = last_token_ = next_token();
+    levelized_->run(r, changed);
+    return r;
+  }
 
   IterationRun run(*this, r, changed);
   if (run.nothing_to_do()) return r;
@@ -61,6 +89,40 @@ IterationResult Iterator::run_from(State start, const std::span<const VarId>* ch
     if (run.step()) return r;
   finish_oscillation(run);
   return r;
+}
+
+}  // namespace mvl
+
+namespace mvl {
+
+void Iterator::rerun(IterationResult& result) { rerun_from(result, nullptr); }
+
+void Iterator::rerun(IterationResult& result, std::span<const VarId> changed) {
+  rerun_from(result, &changed);
+}
+
+void Iterator::rerun_from(IterationResult& r, const std::span<const VarId>* changed) {
+  if (!levelized_) {
+    r = run_from(std::move(r.state), changed);
+    return;
+  }
+  const std::size_t vars = net_.var_count();
+  if (r.run_token != 0 && r.run_token == last_token_ && r.changes.size() == vars) {
+    for (std::uint32_t v : levelized_->touched()) r.changes[v] = 0;
+  } else {
+    r.changes.assign(vars, 0);
+  }
+  levelized_->clear_touched();
+  r.state.resize(vars, 0);
+  r.status = IterationStatus::solved;
+  r.steps = r.evaluations = 0;
+  r.oscillating.clear();
+  r.cycle.clear();
+  r.failed = VarId();
+  r.failure.clear();
+  r.run_token = last_token_ = next_token();
+  if (cover_target_ == 0) return;
+  levelized_->run(r, changed);
 }
 
 }  // namespace mvl

@@ -9,6 +9,7 @@
 //     name the variables still changing and, when the cycle is at most max_cycle states long, the
 //     cycle itself.
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@
 #include "engine/value.hpp"
 
 namespace mvl {
+
+class EvalProgram;
 
 // Told about every step; used by tests, waveforms and the REPL. Not called when null.
 class StepObserver {
@@ -52,11 +55,17 @@ struct IterationResult {
   // Failure only: the node whose block refused the arguments it has in `state`, and why.
   VarId failed;
   std::string failure;
+  // Which run of which Iterator filled this result (Iterator::rerun reuses its buffers).
+  std::uint64_t run_token = 0;
 };
+
+class LevelizedRun;
 
 class Iterator {
  public:
   Iterator(const Network& net, Trace trace, IterationOptions options = {});
+  ~Iterator();
+  Iterator(Iterator&&) noexcept;
   // start holds a value for every variable; the input values are kept fixed.
   IterationResult run(State start);
   // The same from a state that solved the system until the variables `changed` (inputs,
@@ -64,10 +73,19 @@ class Iterator {
   // every node (spec "The simulation algorithm", step 3). Static traces evaluate what they always
   // do.
   IterationResult run(State start, std::span<const VarId> changed);
+  // The same as `result = run(std::move(result.state))` (or with `changed`), reusing the
+  // result's buffers: when `result` is the last result of this Iterator, only the change counts
+  // the last run raised are reset, so a tact of the levelized trace costs nothing per variable
+  // that did not change. For the Simulator's tact loop.
+  void rerun(IterationResult& result);
+  void rerun(IterationResult& result, std::span<const VarId> changed);
+  // The compiled program of the levelized trace (null for the other traces).
+  const EvalProgram* program() const;
 
  private:
   friend class IterationRun;
   IterationResult run_from(State start, const std::span<const VarId>* changed);
+  void rerun_from(IterationResult& result, const std::span<const VarId>* changed);
   // the per-run worker (iteration_run.hpp) uses the buffers below
 
   const Network& net_;
@@ -82,6 +100,9 @@ class Iterator {
   std::vector<Value> next_, scratch_;
   std::vector<VarId> changed_, current_, pending_;
   std::vector<std::uint32_t> stamp_, pending_stamp_;
+  // The levelized trace's own engine; null for the other traces.
+  std::unique_ptr<LevelizedRun> levelized_;
+  std::uint64_t last_token_ = 0;  // run_token of the last result this Iterator filled
 };
 
 }  // namespace mvl

@@ -46,6 +46,13 @@ Trace Trace::ranked(const Structure& structure) {
   return Trace(TraceKind::ranked, structure.rank_sets());
 }
 
+Trace Trace::levelized(const Network& net, const Structure& structure) {
+  Trace t(TraceKind::levelized, {sorted_nodes(net)});
+  t.ranks_.assign(net.var_count(), 0);
+  for (VarId v : net.nodes()) t.ranks_[v.index()] = structure.rank(v);
+  return t;
+}
+
 Trace Trace::steps(std::vector<std::vector<VarId>> period) {
   return Trace(TraceKind::explicit_steps, std::move(period));
 }
@@ -56,6 +63,8 @@ std::string Trace::describe(const Network& net) const {
       return "simple";
     case TraceKind::event:
       return "event";
+    case TraceKind::levelized:
+      return "levelized";
     case TraceKind::ranked:
       return "ranked";
     case TraceKind::seidel: {

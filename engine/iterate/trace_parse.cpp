@@ -1,5 +1,6 @@
 // Trace::parse: the trace specifications of `mvlsim solve --method` (spec "Iteration methods").
-//   simple | event | seidel | seidel:x3,x1,x2 | ranked | trace:{x3}{x4,x5}{x6} | {x3}{x4,x5}{x6}
+//   simple | event | levelized | seidel | seidel:x3,x1,x2 | ranked | trace:{x3}{x4,x5}{x6} |
+//   {x3}{x4,x5}{x6}
 // Whitespace is tolerated around every token. Every name must be a node (an equation that can be
 // recomputed); a static trace must recompute every node at least once per period, or a stretch of
 // steps that changed nothing could never prove a solution. Every problem is one E022 diagnostic;
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "engine/iterate/trace.hpp"
+#include "engine/structure/structure.hpp"
 
 namespace mvl {
 
@@ -162,6 +164,13 @@ std::optional<Trace> Trace::parse(std::string_view spec, const Network& net,
   std::string_view s = trim(spec);
   if (equals_word(s, "simple")) return simple(net);
   if (equals_word(s, "event")) return event(net);
+  if (equals_word(s, "levelized")) {
+    if (structure != nullptr) return levelized(net, *structure);
+    // Any valid cut gives a correct schedule; the heuristic one is cheap on any netlist.
+    CutOptions heuristic;
+    heuristic.exact_max_component = 0;
+    return levelized(net, Structure::compute(net, heuristic));
+  }
   if (equals_word(s, "seidel")) return seidel(net);
   if (equals_word(s, "ranked")) {
     if (structure == nullptr) {

@@ -13,8 +13,7 @@ void OutputChecksum::add(std::string_view outputs) {
       const std::size_t i = begin + k;
       w = (w << 1) | (i < outputs.size() && outputs[i] == '1' ? 1u : 0u);
     }
-    h_ = (h_ ^ w) * 0x9E3779B97F4A7C15ull;
-    h_ ^= h_ >> 29;
+    add_chunk(w);
   }
 }
 

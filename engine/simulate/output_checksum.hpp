@@ -12,6 +12,11 @@ namespace mvl {
 class OutputChecksum {
  public:
   void add(std::string_view outputs);
+  // One 64-character chunk already read as its binary number (what add() folds per chunk).
+  void add_chunk(std::uint64_t w) {
+    h_ = (h_ ^ w) * 0x9E3779B97F4A7C15ull;
+    h_ ^= h_ >> 29;
+  }
   std::uint64_t value() const { return h_; }
   std::string hex() const;  // 16 lower-case hex digits
 

@@ -6,12 +6,22 @@
 
 #include <algorithm>
 
+#include "engine/compiled/eval_program.hpp"
+
 namespace mvl {
 
 Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
-    : net_(net), iterator_(net, std::move(trace), options) {
+    : net_(net), iterator_(net, std::move(trace), options), options_(options) {
   scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
   next_regs_.resize(net.registers().size());
+  memory_at_.assign(net.registers().size(), kNoMemory);
+  std::size_t words = 0;
+  for (std::size_t i = 0; i < net.registers().size(); ++i)
+    if (const std::size_t w = net.block(net.registers()[i]).memory_words()) {
+      memory_at_[i] = words;
+      words += w;
+    }
+  memory_.resize(words);
   reset();
 }
 
@@ -24,6 +34,12 @@ void Simulator::reset(bool zero_registers) {
   fresh_ = true;
   changed_.clear();
   tact_ = evaluations_ = steps_ = 0;
+  if (active_) set_active_structure(true);  // a fresh tracker: its first tact recomputes
+  for (std::size_t i = 0; i < memory_at_.size(); ++i) {
+    if (memory_at_[i] == kNoMemory) continue;
+    const Block& b = net_.block(net_.registers()[i]);
+    b.initial_memory(std::span<Value>(memory_.data() + memory_at_[i], b.memory_words()));
+  }
 }
 
 const IterationResult& Simulator::settle(std::span<const Value> inputs) {
@@ -35,6 +51,8 @@ const IterationResult& Simulator::settle(std::span<const Value> inputs) {
     v = inputs[i];
     changed_.push_back(ins[i]);
   }
+  if (active_ && active_->update(state, tact_))
+    active_iterator_.emplace(net_, Trace::steps(active_->structure().rank_sets()), options_);
   solve(std::move(state));
   ++tact_;
   return last_;
@@ -46,7 +64,13 @@ const IterationResult& Simulator::resettle() {
 }
 
 void Simulator::solve(State state) {
-  last_ = fresh_ ? iterator_.run(std::move(state)) : iterator_.run(std::move(state), changed_);
+  Iterator& it = active_iterator_ ? *active_iterator_ : iterator_;
+  // rerun reuses last_'s buffers: a tact allocates nothing and touches only what changed.
+  last_.state = std::move(state);
+  if (fresh_)
+    it.rerun(last_);
+  else
+    it.rerun(last_, changed_);
   // After an oscillation the state is where the iteration stopped, not a solution: seeding the
   // next run with what changes then would take the oscillating nodes for settled.
   fresh_ = last_.status != IterationStatus::solved;
@@ -57,8 +81,13 @@ void Simulator::solve(State state) {
 
 bool Simulator::clock() {
   const auto regs = net_.registers();
+  // The levelized trace's compiled program has the registers' equations too.
+  const EvalProgram* program = iterator_.program();
   for (std::size_t i = 0; i < regs.size(); ++i) {
-    next_regs_[i] = net_.eval(regs[i], last_.state, scratch_);
+    if (memory_at_[i] != kNoMemory) continue;  // clock_memories()
+    next_regs_[i] = program != nullptr
+                        ? program->eval(regs[i].index(), last_.state.data(), scratch_.data())
+                        : net_.eval(regs[i], last_.state, scratch_);
     if (!net_.may_fail(regs[i])) continue;
     if (auto why = net_.failure(regs[i], last_.state, scratch_)) {
       last_.status = IterationStatus::failure;
@@ -67,6 +96,7 @@ bool Simulator::clock() {
       return false;
     }
   }
+  if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
   for (std::size_t i = 0; i < regs.size(); ++i) {
     Value& v = last_.state[regs[i].index()];
@@ -75,6 +105,44 @@ bool Simulator::clock() {
     changed_.push_back(regs[i]);
   }
   return true;
+}
+
+// Every memory's refusal is checked before any word changes; then each block writes its words and
+// gives its register's next value, all from the settled arguments.
+bool Simulator::clock_memories() {
+  const auto regs = net_.registers();
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < regs.size(); ++i) {
+      if (memory_at_[i] == kNoMemory) continue;
+      const Block& b = net_.block(regs[i]);
+      const auto a = net_.args(regs[i]);
+      for (std::size_t k = 0; k < a.size(); ++k) scratch_[k] = last_.state[a[k].index()];
+      const std::span<const Value> args(scratch_.data(), a.size());
+      const std::span<Value> words(memory_.data() + memory_at_[i], b.memory_words());
+      if (pass == 1) {
+        next_regs_[i] = b.clock_memory(args, words);
+      } else if (auto why = b.memory_failure(args, words)) {
+        last_.status = IterationStatus::failure;
+        last_.failed = regs[i];
+        last_.failure = std::move(*why);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void Simulator::set_active_structure(bool on) {
+  active_iterator_.reset();
+  active_ = on ? std::make_unique<ActiveStructureTracker>(net_) : nullptr;
+}
+
+std::span<const Value> Simulator::memory(VarId reg) const {
+  const auto regs = net_.registers();
+  for (std::size_t i = 0; i < regs.size(); ++i)
+    if (regs[i] == reg && memory_at_[i] != kNoMemory)
+      return {memory_.data() + memory_at_[i], net_.block(reg).memory_words()};
+  return {};
 }
 
 bool Simulator::force_unknown(std::span<const VarId> nodes) {

@@ -6,12 +6,15 @@
 // an observer sees the settled values before the clock edge; clock() moves every register to its
 // next-state value, all at once.
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "engine/iterate/iterator.hpp"
 #include "engine/iterate/trace.hpp"
 #include "engine/network.hpp"
+#include "engine/structure/active_structure.hpp"
 #include "engine/value.hpp"
 
 namespace mvl {
@@ -45,6 +48,17 @@ class Simulator {
   std::uint64_t tact() const { return tact_; }  // tacts settled so far (0-based number of the next)
   std::uint64_t evaluations() const { return evaluations_; }
   std::uint64_t steps() const { return steps_; }
+  // The words of a register's memory block (Block::memory_words; empty for other registers), as
+  // they are between tact boundaries.
+  std::span<const Value> memory(VarId reg) const;
+  // Active-structure mode (spec "Choice of method", point 3): at the start of each tact, with its
+  // inputs applied, the activity of every argument (Block::active_args) is compared with that of
+  // the last active structure; when it differs the structure of the active graph (ranks, cut) is
+  // recomputed, and the tact is solved by the ranked trace R_1..R_L of that structure instead of
+  // the trace given. Off by default; switching it on or off takes effect at the next tact.
+  void set_active_structure(bool on);
+  // The tracker (its structure, recomputations and the tacts they happened at); null when off.
+  const ActiveStructureTracker* active_structure() const { return active_.get(); }
 
  private:
   void solve(State state);
@@ -58,6 +72,18 @@ class Simulator {
   std::vector<VarId> changed_;    // inputs and registers changed since the last settle
   std::vector<Value> next_regs_;  // scratch of clock()
   std::vector<Value> scratch_;
+  // Memory blocks at the tact boundary (Block::clock_memory); false, with nothing changed, when
+  // one refuses its arguments.
+  bool clock_memories();
+  // Every memory block's words, register after register; memory_at_[i] is the first word of
+  // register i's block, kNoMemory for a register without memory.
+  static constexpr std::size_t kNoMemory = SIZE_MAX;
+  std::vector<Value> memory_;
+  std::vector<std::size_t> memory_at_;
+  // Active-structure mode: the tracker and the iterator of its ranked trace.
+  std::unique_ptr<ActiveStructureTracker> active_;
+  std::optional<Iterator> active_iterator_;
+  IterationOptions options_;
   std::uint64_t tact_ = 0;
   std::uint64_t evaluations_ = 0;
   std::uint64_t steps_ = 0;

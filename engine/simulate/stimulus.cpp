@@ -1,9 +1,13 @@
 // Stimulus parsing (format in stimulus.hpp). Values are parsed by the input's domain, so any
 // value system works; the one-character-per-input form is tried first when a line is one token
-// as long as there are inputs.
+// as long as there are inputs. One-character values go through a 256-entry table per input
+// domain, filled once by the domain's own parse, so a tact costs no string and no virtual call.
 #include "engine/simulate/stimulus.hpp"
 
 #include <fmt/format.h>
+
+#include <array>
+#include <memory>
 
 namespace mvl {
 namespace {
@@ -16,8 +20,8 @@ struct Token {
   std::uint32_t column;
 };
 
-std::vector<Token> split(std::string_view line) {
-  std::vector<Token> out;
+void split(std::string_view line, std::vector<Token>& out) {
+  out.clear();
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
@@ -26,8 +30,40 @@ std::vector<Token> split(std::string_view line) {
     if (i > begin)
       out.push_back({line.substr(begin, i - begin), static_cast<std::uint32_t>(begin + 1)});
   }
-  return out;
 }
+
+// Per input: the code of every one-character text (kNoCode where the domain's parse refuses
+// it), one table per distinct domain.
+constexpr Value kNoCode = ~Value{0};
+using CharTable = std::array<Value, 256>;
+
+class CharCodes {
+ public:
+  explicit CharCodes(const Network& net) {
+    std::vector<const Domain*> seen;
+    for (VarId in : net.inputs()) {
+      const Domain* d = &net.domain(in);
+      std::size_t k = 0;
+      while (k < seen.size() && seen[k] != d) ++k;
+      if (k == seen.size()) {
+        seen.push_back(d);
+        auto& t = tables_.emplace_back(std::make_unique<CharTable>());
+        for (int c = 0; c < 256; ++c) {
+          const char ch = static_cast<char>(c);
+          (*t)[static_cast<std::size_t>(c)] = d->parse(std::string_view(&ch, 1)).value_or(kNoCode);
+        }
+      }
+      of_input_.push_back(tables_[k].get());
+    }
+  }
+  Value code(std::size_t input, char c) const {
+    return (*of_input_[input])[static_cast<unsigned char>(c)];
+  }
+
+ private:
+  std::vector<std::unique_ptr<CharTable>> tables_;
+  std::vector<const CharTable*> of_input_;
+};
 
 std::string wrong_count(std::size_t inputs, std::size_t found) {
   if (inputs == 0)
@@ -47,6 +83,10 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
   Stimulus stim;
   stim.width = inputs.size();
   const std::size_t errors_before = diags.error_count();
+  const CharCodes chars(net);
+  std::vector<Token> tokens;
+  // About one line per tact: the values grow once, not line by line.
+  if (inputs.size() > 1) stim.values.reserve(text.size() / (inputs.size() + 1) * inputs.size());
   std::uint32_t line_no = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -64,7 +104,7 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    auto tokens = split(line);
+    split(line, tokens);
     if (tokens.empty() || tokens[0].text[0] == '#') continue;
 
     auto bad_value = [&](std::string_view value, std::size_t input, std::uint32_t column) {
@@ -75,13 +115,13 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
     // One character per input (gen_stim.py's 0/1 strings).
     if (tokens.size() == 1 && tokens[0].text.size() == inputs.size() && inputs.size() > 1) {
       for (std::size_t i = 0; i < inputs.size(); ++i) {
-        auto v = net.domain(inputs[i]).parse(tokens[0].text.substr(i, 1));
-        if (!v) {
+        const Value v = chars.code(i, tokens[0].text[i]);
+        if (v == kNoCode) {
           bad_value(tokens[0].text.substr(i, 1), i,
                     tokens[0].column + static_cast<std::uint32_t>(i));
           break;
         }
-        stim.values.push_back(*v);
+        stim.values.push_back(v);
       }
       continue;
     }
@@ -91,8 +131,9 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
       continue;
     }
     for (std::size_t i = 0; i < inputs.size(); ++i) {
-      auto v = net.domain(inputs[i]).parse(tokens[i].text);
-      if (!v) {
+      auto v = tokens[i].text.size() == 1 ? std::optional<Value>(chars.code(i, tokens[i].text[0]))
+                                          : net.domain(inputs[i]).parse(tokens[i].text);
+      if (!v || *v == kNoCode) {
         bad_value(tokens[i].text, i, tokens[i].column);
         break;
       }

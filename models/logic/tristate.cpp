@@ -4,6 +4,8 @@
 // 1 of unknown drive, "0 or z", "1 or z"); in four states those are x, as the brief of this value
 // system asks. Icarus Verilog computes the same (vvp/bufif.cc). Arguments and output must be
 // domains of the verilog4 system.
+#include <algorithm>
+#include <array>
 #include <memory>
 
 #include "engine/block_library.hpp"
@@ -14,6 +16,30 @@
 namespace mvl::logic {
 namespace {
 
+// f(data, control) = table[data * 4 + control]. The data is inactive (Block::active_args) for a
+// control under which the output does not depend on it: 0 for bufif1 (the output is z) and x or
+// z (the output is x), so a disabled driver is no edge of the active structural graph.
+class TristateBlock final : public Block {
+ public:
+  explicit TristateBlock(std::span<const std::uint8_t> table) {
+    std::copy(table.begin(), table.end(), table_.begin());
+    for (std::size_t c = 0; c < 4; ++c)
+      for (std::size_t d = 1; d < 4; ++d) data_active_[c] |= table_[d * 4 + c] != table_[c];
+    for (std::size_t d = 0; d < 4; ++d)
+      for (std::size_t c = 1; c < 4; ++c) control_active_[d] |= table_[d * 4 + c] != table_[d * 4];
+  }
+  Value eval(std::span<const Value> a) const override { return table_[a[0] * 4 + a[1]]; }
+  bool conditional_args() const override { return true; }
+  void active_args(std::span<const Value> a, std::span<std::uint8_t> active) const override {
+    active[0] = data_active_[a[1]];
+    active[1] = control_active_[a[0]];
+  }
+
+ private:
+  std::array<std::uint8_t, 16> table_{};
+  std::array<std::uint8_t, 4> data_active_{}, control_active_{};
+};
+
 BlockKind tristate(const char* name, const char* summary,
                    std::initializer_list<std::string_view> rows) {
   auto table = table_from_rows(v4::kNames, rows);
@@ -22,7 +48,7 @@ BlockKind tristate(const char* name, const char* summary,
                      const LogicSystem& v = *verilog4_system();
                      if (!require_params(spec, 0, diags) || !require_systems(spec, v, v, diags))
                        return nullptr;
-                     return std::make_unique<PairBlock>(4, table);
+                     return std::make_unique<TristateBlock>(table);
                    }};
 }
 

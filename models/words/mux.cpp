@@ -46,6 +46,19 @@ class MuxBlock final : public Block {
     return join({first.val & agree, ~agree & out_mask_}, out_);
   }
 
+  // The select is always active; a data argument only while it is a candidate (the chosen one,
+  // or one agreeing with the select's known bits), and none when the result is x whatever they
+  // carry (a select past the last argument).
+  bool conditional_args() const override { return true; }
+  void active_args(std::span<const Value> a, std::span<std::uint8_t> active) const override {
+    const Planes s = split(a[0], sel_);
+    const std::uint64_t n = data_.size();
+    active[0] = 1;
+    const Value known = ~s.unk & sel_mask_, base = s.val & known;
+    const bool past = s.unk == 0 ? s.val >= n : (base | (s.unk & sel_mask_)) >= n;
+    for (std::uint64_t i = 0; i < n; ++i) active[1 + i] = !past && (i & known) == base;
+  }
+
  private:
   WordShape sel_;
   Value sel_mask_;

@@ -9,7 +9,9 @@
 //      already taken gets "~<tag>" appended (the literal, or o<k> for an output), then "~2",
 //      "~3", ... until it is free;
 //   4. declarations in a topological-looking order: inputs, registers, constants, the not-nodes
-//      of inputs and latches, each AND gate followed by its not-node, the output buffers.
+//      of inputs and latches, each AND gate followed by its not-node, the output buffers;
+//   5. the domain bit has no X, so uninitialized latches (reset = their own literal) start at 0,
+//      and one warning names them.
 // NetworkBuilder then resolves the names; an AND cycle (not allowed by AIGER, possible in an aag
 // file) is read as feedback like in any other netlist.
 #include <fmt/format.h>
@@ -41,6 +43,7 @@ class AigerNetwork {
     if (!check_uses()) return std::nullopt;
     name();
     declare();
+    warn_uninitialized();
     return builder_.build(diags_);
   }
 
@@ -213,6 +216,31 @@ class AigerNetwork {
       builder_.add_node(output_names_[k], bit, single(aig_.outputs[k].lit, loc), loc);
       builder_.add_output(output_names_[k], loc);
     }
+  }
+
+  // 5. One warning for the latches that start at 0 only because the domain bit has no X.
+  void warn_uninitialized() {
+    constexpr std::size_t kShown = 8;
+    std::size_t n = 0;
+    std::string names;
+    SourceLoc first;
+    for (std::size_t k = 0; k < n_latches_; ++k) {
+      const AigerFile::Latch& l = aig_.latches[k];
+      if (l.reset != l.lit) continue;
+      if (n == 0) first = lines_.loc(l.pos);
+      if (n < kShown) names += (n ? ", '" : "'") + names_[n_inputs_ + k] + "'";
+      ++n;
+    }
+    if (n == 0) return;
+    if (n > kShown) names += fmt::format(", ... ({} in all)", n);
+    diags_.add(Diagnostic{
+        Severity::warning,
+        codes::kUnsupported,
+        first,
+        fmt::format("{} latch{} start{} at 0: {} uninitialized (reset value = own literal), and "
+                    "the domain bit has no X: {}",
+                    n, n == 1 ? "" : "es", n == 1 ? "s" : "", n == 1 ? "it is" : "they are", names),
+        {"give the latch the reset value 0 or 1 to silence this"}});
   }
 
   const AigerFile& aig_;

@@ -6,7 +6,9 @@
 //   3. the top model's ports and elements go to the builder, each .subckt expanded in place with
 //      its model's nets renamed: a port becomes the net the instance connects to it, any other
 //      net is prefixed with the instance path "inst/". A .names becomes a `cover` node, a .latch
-//      a register whose next state is its input (initial value 1 for init 1, else 0).
+//      a register whose next state is its input (initial value 1 for init 1, else 0). The bit
+//      domain has no X, so latches that BLIF leaves open (init 2, 3 or none) start at 0, and
+//      one warning names them: the netlist's own X start is not what mvlsim simulates.
 #include "netlists/blif/blif_flatten.hpp"
 
 #include <fmt/format.h>
@@ -48,6 +50,7 @@ class Flattener {
       builder_.add_input(in.name, builder_.bit_domain(), loc(in.pos));
     expand(0, "", nullptr);
     for (const Net& out : top.outputs) builder_.add_output(out.name, loc(out.pos));
+    warn_uninitialized();
     return true;
   }
 
@@ -55,6 +58,25 @@ class Flattener {
   enum class Color : std::uint8_t { white, gray, black };
 
   SourceLoc loc(Pos p) const { return SourceLoc{filename_, p.line, p.column}; }
+
+  // One warning for every latch that starts at 0 only because the domain bit has no X.
+  void warn_uninitialized() {
+    if (open_latches_.empty()) return;
+    constexpr std::size_t kShown = 8;
+    const std::size_t n = open_latches_.size();
+    std::string names;
+    for (std::size_t i = 0; i < n && i < kShown; ++i)
+      names += (i ? ", '" : "'") + open_latches_[i] + "'";
+    if (n > kShown) names += fmt::format(", ... ({} in all)", n);
+    diags_.add(Diagnostic{
+        Severity::warning,
+        codes::kUnsupported,
+        first_open_latch_,
+        fmt::format("{} latch{} start{} at 0: the netlist leaves {} initial value unknown (init 2, "
+                    "3 or none), and the domain bit has no X: {}",
+                    n, n == 1 ? "" : "es", n == 1 ? "s" : "", n == 1 ? "its" : "their", names),
+        {"give the latch an initial value 0 or 1 (.latch IN OUT re clk 0) to silence this"}});
+  }
 
   void index_models() {
     for (std::size_t i = 0; i < file_.models.size(); ++i) {
@@ -223,8 +245,13 @@ class Flattener {
           eq.kind = "buf";
           eq.loc = loc(l.pos);
           eq.args.push_back(ArgRef{resolve(l.input.name), loc(l.input.pos)});
-          // Init 2 (don't care) and 3 (unknown) are 0 in the domain bit.
+          // Init 2 (don't care), 3 (unknown) and none (3 by the BLIF spec) are 0 in the domain
+          // bit, which has no X; warn_uninitialized reports them.
           BlockParam init{l.init == '1' ? "1" : "0", loc(l.init ? l.init_pos : l.pos)};
+          if (l.init != '0' && l.init != '1') {
+            if (open_latches_.empty()) first_open_latch_ = loc(l.pos);
+            open_latches_.push_back(resolve(l.output.name));
+          }
           builder_.add_register(resolve(l.output.name), builder_.bit_domain(), std::move(eq),
                                 std::move(init), loc(l.output.pos));
           break;
@@ -250,6 +277,8 @@ class Flattener {
   std::vector<std::vector<std::string>> instance_names_;     // per model, per .subckt
   std::vector<Color> color_;
   std::vector<std::uint64_t> size_;
+  std::vector<std::string> open_latches_;  // flattened names of latches without init 0 or 1
+  SourceLoc first_open_latch_;
 };
 
 }  // namespace

@@ -1,11 +1,9 @@
 // Recursive descent over the grammar of netlists/FORMAT.md, one token of look-ahead. Statements
-// (domain, input, node, output) end at a newline or ';'; only a table body spans lines. A syntax
-// error is reported as "expected X, found Y" at Y's line and column, and the parser resumes at the
-// next statement (skipping a table body the broken statement opened), so one run reports every
-// broken statement. Domains are resolved at once (they are declared before use; a parametric kind
-// such as word(8) is built by its factory in the domain library); variables are
-// handed to NetworkBuilder, which resolves them after the whole file, so equations may name nodes
-// defined later (feedback).
+// end at a newline or ';'; only table and resolution bodies span lines. A syntax error is
+// reported as "expected X, found Y" at Y, and parsing resumes at the next statement (skipping a
+// body the broken statement opened), so one run reports every broken statement. Domains are built
+// at once (declared before use; kinds such as word(8) by their factory); variables go to
+// NetworkBuilder, which resolves them after the whole file, so equations may name later nodes.
 #include "netlists/native/native_parser.hpp"
 
 #include <fmt/format.h>
@@ -144,20 +142,31 @@ void NativeParser::add_domain(std::shared_ptr<const Domain> domain, const Token&
   if (diags_.error_count() == before) domain_names_.push_back(name);
 }
 
-// domain NAME = { v, ... }  |  domain NAME = COUNT  |  domain NAME = KIND ( p, ... )
+// domain NAME = { v, ... } [resolve ...]  |  domain NAME = COUNT [resolve ...]
+//   |  domain NAME = KIND ( p, ... )
 bool NativeParser::domain_decl() {
   lex_.next();
   Token name_tok;
   if (!name("a domain name after 'domain'", name_tok)) return false;
   if (!lex_.peek().is_punct('=')) return syntax_error("'=' after the domain name");
   lex_.next();
+  std::shared_ptr<EnumDomain> made;
   if (lex_.peek().is_punct('{')) {
-    if (!domain_values(name_tok)) return false;
+    if (!domain_values(name_tok, made)) return false;
   } else if (lex_.peek().is(TokenKind::word) && is_name(lex_.peek().text)) {
     if (!domain_kind(name_tok)) return false;
-  } else if (!domain_count(name_tok)) {
+    if (lex_.peek().is(TokenKind::word) && lex_.peek().text == "resolve")
+      return syntax_error("end of line or ';' after the domain",
+                          {"'resolve' follows the values or the count of a domain; a kind "
+                           "brings its own resolution (word4 resolves as a wire)"});
+    return end_of_statement("the domain");
+  } else if (!domain_count(name_tok, made)) {
     return false;
   }
+  // The resolution is set before the domain is shared with the builder, which keeps it const.
+  if (lex_.peek().is(TokenKind::word) && lex_.peek().text == "resolve" && !resolution_clause(made))
+    return false;
+  if (made) add_domain(std::move(made), name_tok);
   return end_of_statement("the domain");
 }
 
@@ -203,7 +212,7 @@ bool NativeParser::domain_kind(const Token& name_tok) {
   return true;
 }
 
-bool NativeParser::domain_values(const Token& name_tok) {
+bool NativeParser::domain_values(const Token& name_tok, std::shared_ptr<EnumDomain>& made) {
   lex_.next();  // '{'
   std::vector<std::string> values;
   std::vector<Token> tokens;
@@ -233,11 +242,11 @@ bool NativeParser::domain_values(const Token& name_tok) {
     diags_.error(codes::kBadDomain, where, why);
     return true;
   }
-  add_domain(std::move(domain), name_tok);
+  made = std::move(domain);
   return true;
 }
 
-bool NativeParser::domain_count(const Token& name_tok) {
+bool NativeParser::domain_count(const Token& name_tok, std::shared_ptr<EnumDomain>& made) {
   const Token& t = lex_.peek();
   const bool digits =
       t.is(TokenKind::word) && t.text.find_first_not_of("0123456789") == std::string_view::npos;
@@ -255,7 +264,7 @@ bool NativeParser::domain_count(const Token& name_tok) {
                              EnumDomain::kMaxValues, name_tok.text, count.text));
     return true;
   }
-  add_domain(make_numbered_domain(std::string(name_tok.text), n), name_tok);
+  made = make_numbered_domain(std::string(name_tok.text), n);
   return true;
 }
 

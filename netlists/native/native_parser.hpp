@@ -3,6 +3,7 @@
 // rule of the grammar in FORMAT.md; each returns false on a syntax error, which it has reported,
 // and the statement loop then skips to the end of the statement.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "engine/diagnostic.hpp"
+#include "engine/domain.hpp"
 #include "engine/network_builder.hpp"
 #include "netlists/text_lexer.hpp"
 
@@ -26,8 +28,19 @@ class NativeParser {
  private:
   bool statement();
   bool domain_decl();
-  bool domain_values(const Token& name);
-  bool domain_count(const Token& name);
+  // Both build the domain into `made` (left null when the declaration is wrong, reported).
+  bool domain_values(const Token& name, std::shared_ptr<EnumDomain>& made);
+  bool domain_count(const Token& name, std::shared_ptr<EnumDomain>& made);
+  // "resolve strict | wire | { rows }" after a domain's values (native_resolution.cpp): sets the
+  // resolution of `domain`, or resets it when the clause is wrong (reported), so that the domain
+  // is not declared. A null domain (its declaration failed) is only parsed.
+  bool resolution_clause(std::shared_ptr<EnumDomain>& domain);
+  // The rows of "{ rows }": each the tokens of its cells, then of its resolved value.
+  bool resolution_rows(std::vector<std::vector<Token>>& rows, const Token& open);
+  bool resolution_row(std::vector<std::vector<Token>>& rows);
+  // Reads rows with `row` up to the '}' that closes `open` (a `what`: table or resolution);
+  // a broken row is reported by `row`, skipped, and the next one read.
+  bool braced_rows(const Token& open, const char* what, const std::function<bool()>& row);
   bool domain_kind(const Token& name);
   bool input_decl();
   bool node_decl(bool is_register);

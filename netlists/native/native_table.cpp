@@ -5,11 +5,19 @@
 // table block's factory (E009).
 #include <fmt/format.h>
 
+#include <functional>
+
 #include "netlists/native/native_parser.hpp"
 
 namespace mvl::native {
 
 bool NativeParser::table_body(EquationSpec& eq, const Token& open) {
+  return braced_rows(open, "table", [&] { return table_row(eq); });
+}
+
+// Shared by truth tables and resolutions (native_resolution.cpp): rows up to the '}'.
+bool NativeParser::braced_rows(const Token& open, const char* what,
+                               const std::function<bool()>& row) {
   bool ok = true;
   for (;;) {
     const Token& t = lex_.peek();
@@ -23,11 +31,11 @@ bool NativeParser::table_body(EquationSpec& eq, const Token& open) {
     }
     if (t.is(TokenKind::end))
       return syntax_error(
-          fmt::format("'}}' to close the table opened at {}:{}", open.line, open.column));
+          fmt::format("'}}' to close the {} opened at {}:{}", what, open.line, open.column));
     if (too_many_errors()) return false;
-    if (!table_row(eq)) {
+    if (!row()) {
       ok = false;
-      // Skip the rest of the row; a '}' on it still closes the table.
+      // Skip the rest of the row; a '}' on it still closes the body.
       while (!lex_.peek().ends_line() && !lex_.peek().is_punct(';') && !lex_.peek().is_punct('}'))
         lex_.next();
       if (lex_.peek().is(TokenKind::end)) return false;  // reported: "found end of file"

@@ -20,7 +20,7 @@ TEST(ForbiddenCombination, CliNamesTactBlockAndArguments) {
   EXPECT_EQ(r.out, "0 1\n1 1\n");
   EXPECT_EQ(r.err, (dir / "sr_cli.mvl").string() +
                        ":2:6: error[E030]: tact 2: the block 'sr' of 'q' refuses its arguments: S "
-                       "and R are both 1\n  note: arguments: s=1, r=1, q=1\n");
+                       "and R are both 1\n  note: arguments: s=1, r=1, q=1\n  note: state: q=1\n");
 }
 
 }  // namespace

@@ -86,7 +86,8 @@ TEST_F(CliRun, TextOutputIsTheTactAndTheOutputsOfEveryTact) {
 }
 
 TEST_F(CliRun, JsonOutputCountsLikeTheLibrary) {
-  auto r = run_mvlsim("run " + counter_ + " --stimulus " + counter_stim_ + " --json");
+  auto r =
+      run_mvlsim("run " + counter_ + " --stimulus " + counter_stim_ + " --method event --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "ok");
@@ -228,7 +229,9 @@ TEST_F(CliRun, OscillationStopsTheRunAtItsTact) {
   EXPECT_EQ(r.out, "0 10\n1 10\n");
   EXPECT_EQ(r.err,
             "error[E032]: tact 2: no solution: 3 nodes still changing after 1000 changes "
-            "(limit): a, b, c\n");
+            "(limit): a, b, c\n"
+            "  note: on the cycle a -> b -> c -> a of the structural graph\n"
+            "  note: they cycle through 2 states: a=1 b=1 c=0 -> a=0 b=0 c=1 -> ...\n");
   auto limited = run_mvlsim("run " + ring_ + " --stimulus " + ring_stim_ +
                             " --on-oscillation stop --limit 7 --json");
   EXPECT_EQ(limited.exit_code, 1);
@@ -272,7 +275,10 @@ TEST_F(CliRun, OscillationToXNeedsAnXValue) {
   EXPECT_EQ(r.out, "0 10\n1 10\n");
   EXPECT_EQ(r.err,
             "error[E032]: tact 2: no solution: 3 nodes still changing after 1000 changes "
-            "(limit): a, b, c\n  note: a domain of these nodes has no X value\n");
+            "(limit): a, b, c\n"
+            "  note: on the cycle a -> b -> c -> a of the structural graph\n"
+            "  note: they cycle through 2 states: a=1 b=1 c=0 -> a=0 b=0 c=1 -> ...\n"
+            "  note: a domain of these nodes has no X value\n");
 }
 
 TEST_F(CliRun, OscillationToXInKleeneLogic) {
@@ -305,7 +311,9 @@ TEST_F(CliRun, OscillationToXThatStillOscillatesIsAnError) {
                                "output a, b, c\n");
   EXPECT_EQ(expect_error("run " + net + " --tacts 2 --on-oscillation x --limit 10", "E032"),
             "error[E032]: tact 0: no solution even with the oscillating nodes at X: a, b, c still "
-            "changing\n");
+            "changing\n"
+            "  note: on the cycle a -> b -> c -> a of the structural graph\n"
+            "  note: they cycle through 2 states: a=0 b=0 c=1 -> a=1 b=1 c=0 -> ...\n");
 }
 
 }  // namespace

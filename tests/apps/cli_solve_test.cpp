@@ -115,7 +115,9 @@ TEST(CliSolve, RingOfThreeInvertersOscillates) {
   EXPECT_EQ(
       r.err,
       "error[E032]: no solution: 3 nodes still changing after 20 changes (limit): x1, x2, x3; "
-      "they cycle through 2 states\n");
+      "they cycle through 2 states\n"
+      "  note: on the cycle x1 -> x2 -> x3 -> x1 of the structural graph\n"
+      "  note: they cycle through 2 states: x1=0 x2=0 x3=0 -> x1=1 x2=1 x3=1 -> ...\n");
   std::filesystem::remove(file);
 }
 

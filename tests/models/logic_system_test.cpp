@@ -20,11 +20,15 @@ TEST(LogicSystems, DomainLibraryListsExactlyTheValueSystems) {
   for (const DomainEntry* e : DomainLibrary::builtin().entries()) {
     names.push_back(e->domain->name());
     EXPECT_FALSE(e->summary.empty()) << e->domain->name();
-    // Every built-in domain is a domain of a logic system, and that very object is registered.
-    EXPECT_NE(LogicSystems::builtin().find(e->domain.get()), nullptr) << e->domain->name();
+    // Every built-in domain but the numeric ones of models/control is a domain of a logic
+    // system, and that very object is registered.
+    const bool numeric = e->domain->name() == "real" || e->domain->name() == "qstatus";
+    EXPECT_EQ(LogicSystems::builtin().find(e->domain.get()) != nullptr, !numeric)
+        << e->domain->name();
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"kleene3", "std_logic", "std_ulogic", "tri", "tri0",
-                                             "tri1", "verilog4", "wand", "wor"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"kleene3", "qstatus", "real", "std_logic", "std_ulogic",
+                                      "tri", "tri0", "tri1", "verilog4", "wand", "wor"}));
 }
 
 TEST(LogicSystems, SystemsAndTheirDomains) {

@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-#include "netlists/netlist_reader.hpp"
+#include "support/reader_fuzz.hpp"
 #include "support/test_paths.hpp"
 
 #include "aiger_testing.hpp"
@@ -19,11 +19,8 @@
 namespace mvl {
 namespace {
 
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() { return test::splitmix(state); }
-  std::size_t below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(next() % n); }
-};
+using test::FuzzOutcome;
+using test::Rng;
 
 const char* const kAscii[] = {
     "aag 7 2 0 2 3\n2\n4\n6\n12\n6 13 15\n12 2 4\n14 3 5\ni0 x\ni1 y\no0 s\no1 c\nc\nhalf adder\n",
@@ -55,76 +52,26 @@ std::vector<Sample> corpus() {
   return samples;
 }
 
-constexpr std::string_view kBytes = "0123456789 \n\n\r\tilocbjfa\x80\xff\x7f\x01";
+// Digits, spaces, newlines, symbol letters and varint bytes; numbers nudged by a little (a header
+// count, a literal or a delta off by one or two).
+const test::Mutations kMutations{.bytes = "0123456789 \n\n\r\tilocbjfa\x80\xff\x7f\x01",
+                                 .words = {},
+                                 .max_edits = 4,
+                                 .max_erase = 8,
+                                 .overwrite_with_bytes = true,
+                                 .nudge = true,
+                                 .max_copy = 24,
+                                 .lines = false};
 
-std::string mutate(const std::string& text, Rng& rng) {
-  std::string s = text;
-  const std::size_t edits = 1 + rng.below(4);
-  for (std::size_t e = 0; e < edits; ++e) {
-    const std::size_t pos = rng.below(s.size() + 1);
-    switch (rng.below(7)) {
-      case 0:
-        s.resize(pos);
-        break;
-      case 1:
-        if (pos < s.size()) s[pos] = static_cast<char>(rng.below(256));
-        break;
-      case 2:
-        s.insert(pos, 1, kBytes[rng.below(kBytes.size())]);
-        break;
-      case 3:
-        s.erase(pos, rng.below(8));
-        break;
-      case 4:
-        if (pos < s.size()) s[pos] = kBytes[rng.below(kBytes.size())];
-        break;
-      case 5: {  // a header count, a literal or a delta off by a little
-        if (pos < s.size()) s[pos] = static_cast<char>(s[pos] + static_cast<int>(rng.below(5)) - 2);
-        break;
-      }
-      case 6: {
-        const std::size_t from = rng.below(s.size() + 1);
-        s.insert(pos, s.substr(from, rng.below(24)));
-        break;
-      }
-    }
-  }
-  return s;
-}
-
-struct Outcome {
-  int ok = 0;
-  int failed = 0;
-};
-
-void check(const std::string& text, const std::string& file, Outcome& outcome) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, file, "", diags);
-  if (net) {
-    ASSERT_FALSE(diags.has_errors()) << diags.to_string();
-    ++outcome.ok;
-  } else {
-    ASSERT_TRUE(diags.has_errors()) << "failed without an error";
-    ++outcome.failed;
-  }
-  std::vector<std::size_t> line_length{0};
-  for (char c : text) {
-    if (c == '\n')
-      line_length.push_back(0);
-    else
-      ++line_length.back();
-  }
-  for (const Diagnostic& d : diags.items()) {
-    EXPECT_EQ(d.loc.file, file);
-    if (d.loc.line == 0) continue;
-    ASSERT_LE(d.loc.line, line_length.size()) << d.to_string();
-    EXPECT_GE(d.loc.column, 1u) << d.to_string();
-    EXPECT_LE(d.loc.column, line_length[d.loc.line - 1] + 1) << d.to_string();
-  }
+// A network that loads is simulated for a tact with inputs from a generator of its own, so that
+// the mutations stay those the thresholds below were measured with.
+void check(const std::string& text, const std::string& file, FuzzOutcome& outcome) {
+  Rng inputs{text.size()};
+  test::read_checked(text, file, "", outcome, &inputs);
 }
 
 TEST(AigerFuzz, EveryTruncationFailsWithAnErrorOrReads) {
-  Outcome outcome;
+  FuzzOutcome outcome;
   for (const Sample& s : corpus()) {
     // Every length of the first 400 bytes, every 3rd up to a little into the symbol table, then
     // every 13th: a cut inside the symbols only drops names, and each such copy builds the
@@ -134,17 +81,19 @@ TEST(AigerFuzz, EveryTruncationFailsWithAnErrorOrReads) {
       check(s.text.substr(0, n), s.file, outcome);
   }
   // Cut inside the symbol table or the comments, a file still reads; anywhere before, it fails.
-  EXPECT_GT(outcome.ok, 300);
-  EXPECT_GT(outcome.failed, 1000);
+  // Without ../shared the corpus is the project's own files: 116 and 495 when written.
+  const bool shared = test::has_shared();
+  EXPECT_GT(outcome.ok, shared ? 300 : 100);
+  EXPECT_GT(outcome.failed, shared ? 1000 : 450);
 }
 
 TEST(AigerFuzz, MutatedFilesNeverCrashAndFailWithAnError) {
   const auto samples = corpus();
   Rng rng{20250101};
-  Outcome outcome;
+  FuzzOutcome outcome;
   for (int i = 0; i < 4000; ++i) {
     const Sample& s = samples[static_cast<std::size_t>(i) % samples.size()];
-    check(mutate(s.text, rng), s.file, outcome);
+    check(test::mutate(s.text, rng, kMutations), s.file, outcome);
   }
   EXPECT_GT(outcome.ok, 200);
   EXPECT_GT(outcome.failed, 2000);
@@ -152,7 +101,7 @@ TEST(AigerFuzz, MutatedFilesNeverCrashAndFailWithAnError) {
 
 TEST(AigerFuzz, RandomBytesAfterAHeaderNeverCrash) {
   Rng rng{99};
-  Outcome outcome;
+  FuzzOutcome outcome;
   for (int i = 0; i < 500; ++i) {
     // A consistent header (M = I + L + A, as binary needs), so that the bytes reach the sections.
     const std::size_t in = rng.below(4), latches = rng.below(2) * rng.below(3), out = rng.below(3),

@@ -6,14 +6,17 @@
 // The messages of every other error are in aiger_errors_test.cpp.
 #include "netlists/aiger/aiger_reader.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/iterate/trace.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 #include "aiger_testing.hpp"
@@ -31,11 +34,16 @@ Network load(std::string_view text, const std::string& file = "t.aag") {
   return std::move(*net);
 }
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
+// Loads text that reads with exactly these diagnostics (warnings).
+Network load_with(std::string_view text, const std::string& file, const std::string& expected) {
+  Diagnostics diags;
+  auto net = parse_netlist(text, file, "", diags);
+  EXPECT_EQ(diags.to_string(), expected);
+  if (!net) throw std::runtime_error("did not load:\n" + diags.to_string());
+  return std::move(*net);
 }
+
+using test::names;
 
 // Every variable with its kind, equation and initial value: equal strings, equal networks.
 std::string describe(const Network& net) {
@@ -172,22 +180,49 @@ TEST(AigerReader, ConstantsBecomeConstBlocksWhenUsed) {
   EXPECT_EQ(describe(load("aag 1 1 0 1 0\n2\n3\n")), "i0 input\no0 = not(i0,)\noutputs: o0");
 }
 
-// Reset forms: none (0), explicit 0, 1, and the latch's own literal (uninitialized: 0).
+// Reset forms: none (0), explicit 0, 1, and the latch's own literal (uninitialized: 0, with a
+// warning naming it at its line).
 TEST(AigerReader, LatchResetForms) {
   const std::string ascii = "aag 5 1 4 4 0\n2\n4 2\n6 2 0\n8 2 1\n10 2 10\n4\n6\n8\n10\n";
   const std::string binary = "aig 5 1 4 4 0\n2\n2 0\n2 1\n2 10\n4\n6\n8\n10\n";
   const Rows stimulus = {{1}, {0}, {1}, {1}, {0}, {0}};
   const Rows expected = {{0, 0, 1, 0}, {1, 1, 1, 1}, {0, 0, 0, 0},
                          {1, 1, 1, 1}, {1, 1, 1, 1}, {0, 0, 0, 0}};
-  for (const auto& [text, file] : {std::pair{ascii, "t.aag"}, std::pair{binary, "t.aig"}}) {
-    const Network net = load(text, file);
+  const auto warning = [](const std::string& where) {
+    return where +
+           ": warning[E011]: 1 latch starts at 0: it is uninitialized (reset value = own "
+           "literal), and the domain bit has no X: 'l3'\n"
+           "  note: give the latch the reset value 0 or 1 to silence this\n";
+  };
+  const std::string ascii_warning = warning("t.aag:6:1"), binary_warning = warning("t.aig:5:1");
+  for (const auto& [text, file, warned] :
+       {std::tuple{ascii, "t.aag", ascii_warning}, std::tuple{binary, "t.aig", binary_warning}}) {
+    const Network net = load_with(text, file, warned);
     std::vector<Value> init;
     for (VarId r : net.registers()) init.push_back(net.initial_value(r));
     EXPECT_EQ(init, (std::vector<Value>{0, 0, 1, 0})) << file;
     EXPECT_EQ(names(net, net.registers()), (std::vector<std::string>{"l0", "l1", "l2", "l3"}));
     EXPECT_EQ(run_tacts(net, stimulus), expected) << file;
   }
-  EXPECT_EQ(describe(load(binary, "t.aig")), describe(load(ascii)));
+  EXPECT_EQ(describe(load_with(binary, "t.aig", binary_warning)),
+            describe(load_with(ascii, "t.aag", ascii_warning)));
+}
+
+TEST(AigerReader, UninitializedLatchesAreNamedInOneWarning) {
+  // Ten latches that read themselves, all uninitialized: the first eight names, then the count.
+  std::string text = "aag 10 0 10 0 0\n";
+  for (int k = 1; k <= 10; ++k) text += fmt::format("{} {} {}\n", 2 * k, 2 * k, 2 * k);
+  text += "l0 first\n";
+  const Network net = load_with(
+      text, "t.aag",
+      "t.aag:2:1: warning[E011]: 10 latches start at 0: they are uninitialized (reset value = "
+      "own literal), and the domain bit has no X: 'first', 'l1', 'l2', 'l3', 'l4', 'l5', 'l6', "
+      "'l7', ... (10 in all)\n"
+      "  note: give the latch the reset value 0 or 1 to silence this\n");
+  for (VarId r : net.registers()) EXPECT_EQ(net.initial_value(r), 0u);
+  // Reset values 0 and 1, and none, are the latches' definite starts: no warning.
+  EXPECT_EQ(describe(load_with("aag 2 0 2 0 0\n2 2 0\n4 4 1\n", "t.aag", "")),
+            describe(load("aag 2 0 2 0 0\n2 2\n4 4 1\n")));
 }
 
 // Deltas of two and three 7-bit groups; the encoder writes the same bytes.

@@ -17,17 +17,10 @@
 #include "engine/iterate/trace.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/rng.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl::test {
-
-inline std::string slurp_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct RawAig {
   std::uint32_t m = 0, i = 0, l = 0, o = 0, a = 0;
@@ -150,14 +143,6 @@ inline Eval64 eval64(const RawAig& r, const std::vector<std::uint64_t>& inputs,
   for (std::uint32_t x : r.outputs) e.outputs.push_back(lit(x));
   for (const auto& latch : r.latches) e.next_latches.push_back(lit(latch[1]));
   return e;
-}
-
-// splitmix64, so the vectors are the same everywhere.
-inline std::uint64_t splitmix(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
 }
 
 inline std::size_t count_kind(const Network& net, std::string_view kind) {

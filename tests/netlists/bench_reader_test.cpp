@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -20,25 +21,11 @@ namespace {
 
 Network parse_bench(std::string_view text) { return test::parse_or_fail(text, "bench"); }
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
-}
+using test::names;
 
-VarId var(const Network& net, std::string_view name) {
-  auto v = net.find(name);
-  if (!v) throw std::runtime_error("no variable " + std::string(name));
-  return *v;
-}
+using test::var;
 
-std::string errors_of(std::string_view text) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, "t.bench", "bench", diags);
-  EXPECT_FALSE(net.has_value()) << text;
-  EXPECT_TRUE(diags.has_errors()) << text;
-  return diags.to_string();
-}
+std::string errors_of(std::string_view text) { return test::errors_of(text, "t.bench"); }
 
 // Every gate keyword in lower, upper and mixed case, each checked on all input combinations
 // against its Boolean function written out here.

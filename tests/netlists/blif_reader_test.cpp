@@ -1,5 +1,5 @@
 // The BLIF reader (netlists/FORMAT.md, "BLIF"): every construct in the hand-written files of
-// netlists/blif/examples, evaluated exhaustively against the truth tables written out here
+// netlists/examples/blif, evaluated exhaustively against the truth tables written out here
 // (on-set and off-set covers, don't-cares, constants, '\' continuation, comments, CR LF), wide
 // covers against a brute-force reading of their cubes, latches with each initial value tact by
 // tact, a two-level .subckt hierarchy (a 2-bit adder of full adders of half adders) on all 32
@@ -21,6 +21,7 @@
 #include "engine/network_builder.hpp"
 #include "engine/structure/structure.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -34,25 +35,11 @@ Network parse_blif(std::string_view text) { return test::parse_or_fail(text, "bl
 
 Network load_example(const std::string& name) { return parse_blif(slurp(example_path(name))); }
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
-}
+using test::names;
 
-VarId var(const Network& net, std::string_view name) {
-  auto v = net.find(name);
-  if (!v) throw std::runtime_error("no variable " + std::string(name));
-  return *v;
-}
+using test::var;
 
-std::string errors_of(std::string_view text) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, "t.blif", "blif", diags);
-  EXPECT_FALSE(net.has_value()) << text;
-  EXPECT_TRUE(diags.has_errors()) << text;
-  return diags.to_string();
-}
+std::string errors_of(std::string_view text) { return test::errors_of(text, "t.blif"); }
 
 // Input vector number `code` with the first input most significant.
 std::vector<Value> bits_of(std::uint64_t code, std::size_t n) {
@@ -173,7 +160,16 @@ TEST(BlifReader, WideCoversMatchTheirCubes) {
 }
 
 TEST(BlifReader, LatchesHoldTheirInitialValueAndTakeTheirInputAtTheClock) {
-  Network net = load_example("latches.blif");
+  Diagnostics diags;
+  auto loaded = parse_netlist(slurp(example_path("latches.blif")), "latches.blif", "", diags);
+  ASSERT_TRUE(loaded) << diags.to_string();
+  EXPECT_EQ(diags.to_string(),
+            "latches.blif:9:1: warning[E011]: 3 latches start at 0: the netlist leaves their "
+            "initial value unknown (init 2, 3 or none), and the domain bit has no X: 'q2', 'q3', "
+            "'qn'\n"
+            "  note: give the latch an initial value 0 or 1 (.latch IN OUT re clk 0) to silence "
+            "this\n");
+  const Network& net = *loaded;
   EXPECT_EQ(names(net, net.registers()),
             (std::vector<std::string>{"q0", "q1", "q2", "q3", "qn", "t"}));
   EXPECT_EQ(names(net, net.nodes()), (std::vector<std::string>{"nt"}));
@@ -198,6 +194,25 @@ TEST(BlifReader, LatchesHoldTheirInitialValueAndTakeTheirInputAtTheClock) {
     prev_d = d[tact];
     t = 1 - t;
   }
+}
+
+// The warning names the flattened latches, the first eight of them, and counts them all; a file
+// whose latches all have init 0 or 1 reads without it.
+TEST(BlifReader, LatchesWithoutADefiniteStartAreNamedInOneWarning) {
+  std::string sub = ".model cell\n.inputs d\n.outputs q\n.latch d q 3\n.end\n";
+  std::string top = ".model top\n.inputs d\n.outputs y\n.latch d y 1\n";
+  for (int k = 0; k < 9; ++k) top += ".subckt cell d=d\n";
+  EXPECT_EQ(test::diagnostics_of(top + ".end\n" + sub, "t.blif"),
+            "t.blif:18:1: warning[E011]: 9 latches start at 0: the netlist leaves their initial "
+            "value unknown (init 2, 3 or none), and the domain bit has no X: 'cell_0/q', "
+            "'cell_1/q', 'cell_2/q', 'cell_3/q', 'cell_4/q', 'cell_5/q', 'cell_6/q', 'cell_7/q', "
+            "... (9 in all)\n"
+            "  note: give the latch an initial value 0 or 1 (.latch IN OUT re clk 0) to silence "
+            "this\n");
+  EXPECT_EQ(test::diagnostics_of(".model m\n.inputs d\n.outputs q r\n.latch d q 0\n"
+                                 ".latch d r re clk 1\n.end\n",
+                                 "t.blif"),
+            "");
 }
 
 // adder2 = 2 x full_adder = 2 x (2 x half_adder + an off-set OR): checked on every input vector

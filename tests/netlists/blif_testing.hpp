@@ -19,35 +19,19 @@
 #include "engine/network.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/rng.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl::blif_test {
 
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::slurp_file;
+inline std::string slurp(const std::string& path) { return slurp_file(path); }
 
-inline std::string example_path(const std::string& name) {
-  return test::source_dir() + "/netlists/blif/examples/" + name;
-}
+inline std::string example_path(const std::string& name) { return test::example("blif/" + name); }
 
 inline std::string epfl_blif_dir() { return test::shared_dir() + "/netlists/epfl/blif"; }
 
-// splitmix64: the same sequence on every platform (unlike std:: distributions).
-struct Rng {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(next() % n); }
-};
+using test::Rng;
 
 // Settles the network under `inputs` (one tact, no clock) and returns the outputs.
 inline std::vector<Value> settle_outputs(Simulator& sim, const std::vector<Value>& inputs) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -24,17 +25,9 @@ Network load(const std::string& relative) {
   return std::move(*net);
 }
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
-}
+using test::names;
 
-VarId var(const Network& net, std::string_view name) {
-  auto v = net.find(name);
-  if (!v) throw std::runtime_error("no variable " + std::string(name));
-  return *v;
-}
+using test::var;
 
 // Every state of the nodes (inputs fixed) in which every equation holds: the solutions of (2).
 std::vector<State> brute_force_solutions(const Network& net, const std::vector<Value>& inputs) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -16,26 +17,12 @@ namespace {
 
 using test::parse_or_fail;
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
-}
+using test::names;
 
-VarId var(const Network& net, std::string_view name) {
-  auto v = net.find(name);
-  if (!v) throw std::runtime_error("no variable " + std::string(name));
-  return *v;
-}
+using test::var;
 
 // Reads text that must fail and returns every diagnostic, one per line.
-std::string errors_of(std::string_view text) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, "t.mvl", "native", diags);
-  EXPECT_FALSE(net.has_value()) << text;
-  EXPECT_TRUE(diags.has_errors()) << text;
-  return diags.to_string();
-}
+std::string errors_of(std::string_view text) { return test::errors_of(text, "t.mvl"); }
 
 // Evaluates node `n` with the given values of its arguments.
 Value eval_with(const Network& net, VarId n, std::vector<std::pair<VarId, Value>> values) {

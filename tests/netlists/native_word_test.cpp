@@ -9,10 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/domain_library.hpp"
 #include "engine/iterate/trace.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "models/words/word_domain.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -20,18 +22,9 @@ namespace {
 
 using test::parse_or_fail;
 
-VarId var(const Network& net, std::string_view name) {
-  auto v = net.find(name);
-  if (!v) throw std::runtime_error("no variable " + std::string(name));
-  return *v;
-}
+using test::var;
 
-std::string errors_of(std::string_view text) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, "t.mvl", "native", diags);
-  EXPECT_FALSE(net.has_value()) << text;
-  return diags.to_string();
-}
+std::string errors_of(std::string_view text) { return test::errors_of(text, "t.mvl"); }
 
 TEST(NativeWords, DeclaresWordDomains) {
   Network net = parse_or_fail(
@@ -223,10 +216,17 @@ TEST(NativeWords, KindErrors) {
     const char* text;
     const char* expected;
   };
+  // The note lists every kind the models register (word and word4 here, others elsewhere).
+  std::string kinds;
+  for (const DomainKind* k : DomainLibrary::builtin().kinds())
+    kinds += (kinds.empty() ? "" : ", ") + k->signature;
+  EXPECT_NE(kinds.find("word(WIDTH)"), std::string::npos) << kinds;
+  EXPECT_NE(kinds.find("word4(WIDTH)"), std::string::npos) << kinds;
+  EXPECT_EQ(errors_of("domain byte = wrd(8)"),
+            "t.mvl:1:15: error[E002]: unknown domain kind 'wrd'\n"
+            "  note: known domain kinds: " +
+                kinds + "\n");
   const std::vector<Case> cases = {
-      {"domain byte = wrd(8)",
-       "t.mvl:1:15: error[E002]: unknown domain kind 'wrd'\n"
-       "  note: known domain kinds: word(WIDTH), word4(WIDTH)\n"},
       {"domain bus = word4(33)",
        "t.mvl:1:20: error[E013]: a four-state word has 1 to 32 bits, 'bus' has 33: each bit "
        "takes two bits of the 64-bit value code (a value plane and an unknown plane)\n"},

@@ -7,8 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,17 +15,14 @@
 #include "engine/iterate/trace.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
+#include "support/reader_fuzz.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
 namespace {
 
-std::string diagnostics_of(const std::string& text) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, "t.json", "yosys", diags);
-  EXPECT_EQ(net.has_value(), !diags.has_errors()) << diags.to_string();
-  return diags.to_string();
-}
+std::string diagnostics_of(const std::string& text) { return test::diagnostics_of(text, "t.json"); }
 
 // A module "m" with the given ports, cells and netnames (JSON object bodies), one per line.
 std::string module(const std::string& ports, const std::string& cells,
@@ -188,11 +183,7 @@ Network load_text(const std::string& text, Diagnostics& diags) {
   return std::move(*net);
 }
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
-}
+using test::names;
 
 TEST(YosysJsonErrors, BitsAreNamedByPortsThenVisibleNamesWithOffsetsAndRanges) {
   // in: [5:4] (offset 4), dn: [0:1] (upto); o = {w, 1'bx, 1'b1, in[4]} (bits lsb first:
@@ -265,46 +256,16 @@ TEST(YosysJsonErrors, SeveralClocksAreOneTactClockWithAWarning) {
 
 // --- fuzz -------------------------------------------------------------------------------------
 
-struct Rng {  // splitmix64: the same sequence everywhere
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(next() % n); }
-};
+using test::Rng;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-constexpr std::string_view kSyntax = "{}[],:\"\\ \n0123456789xz$_-.eE";
-
-std::string mutate_bytes(std::string s, Rng& rng) {
-  for (std::size_t e = 1 + rng.below(4); e > 0; --e) {
-    const std::size_t pos = rng.below(s.size() + 1);
-    switch (rng.below(4)) {
-      case 0:
-        s.resize(pos);
-        break;
-      case 1:
-        if (pos < s.size()) s[pos] = static_cast<char>(rng.below(256));
-        break;
-      case 2:
-        s.insert(pos, 1, kSyntax[rng.below(kSyntax.size())]);
-        break;
-      default:
-        s.erase(pos, rng.below(16));
-        break;
-    }
-  }
-  return s;
-}
+const test::Mutations kByteMutations{.bytes = "{}[],:\"\\ \n0123456789xz$_-.eE",
+                                     .words = {},
+                                     .max_edits = 4,
+                                     .max_erase = 16,
+                                     .overwrite_with_bytes = false,
+                                     .nudge = false,
+                                     .max_copy = 0,
+                                     .lines = false};
 
 // Valid JSON, wrong netlist: a random value replaced by another kind of value, a member removed,
 // a cell type or a bit changed, so that the module and network stages are reached.
@@ -335,44 +296,27 @@ void mutate_structure(nlohmann::json& j, Rng& rng, int depth = 0) {
   mutate_structure(*it, rng, depth + 1);
 }
 
-// Loads text; true when a network came out. Fails the test on an inconsistent result or a
-// location outside the text.
-bool check_one(const std::string& text) {
-  Diagnostics diags;
-  auto net = parse_netlist(text, "f.json", "yosys", diags);
-  EXPECT_EQ(net.has_value(), !diags.has_errors()) << diags.to_string();
-  std::vector<std::size_t> line_length{0};
-  for (char c : text) c == '\n' ? line_length.push_back(0) : void(++line_length.back());
-  for (const Diagnostic& d : diags.items()) {
-    if (d.loc.line == 0) continue;
-    EXPECT_LE(d.loc.line, line_length.size()) << d.to_string();
-    if (d.loc.line <= line_length.size()) {
-      EXPECT_LE(d.loc.column, line_length[d.loc.line - 1] + 1) << d.to_string();
-    }
-  }
-  if (!net) return false;
-  // A network that loads also simulates a tact.
-  Simulator sim(*net, Trace::event(*net));
-  sim.reset();
-  sim.settle(std::vector<Value>(net->inputs().size(), 0));
-  sim.clock();
-  return true;
+// Loads text; true when a network came out, which is then simulated for a tact. Fails the test
+// on an inconsistent result or a location outside the text.
+bool check_one(const std::string& text, Rng& inputs) {
+  test::FuzzOutcome outcome;
+  return test::read_checked(text, "f.json", "yosys", outcome, &inputs).has_value();
 }
 
 TEST(YosysJsonErrors, DamagedCopiesOfTheExampleNeverCrash) {
-  const std::string text = slurp(test::example("yosys/bus_counters.json"));
+  const std::string text = test::slurp_file(test::example("yosys/bus_counters.json"));
   ASSERT_FALSE(text.empty());
   const auto original = nlohmann::json::parse(text);
-  Rng rng{0x5eed};
+  Rng rng{0x5eed}, inputs{2};
   for (std::size_t cut = 0; cut < text.size(); cut += 1 + rng.below(160))
-    check_one(text.substr(0, cut));
-  for (int i = 0; i < 400; ++i) check_one(mutate_bytes(text, rng));
+    check_one(text.substr(0, cut), inputs);
+  for (int i = 0; i < 400; ++i) check_one(test::mutate(text, rng, kByteMutations), inputs);
   std::size_t loaded = 0;
   for (int i = 0; i < 600; ++i) {
     nlohmann::json j = original;
     for (std::size_t k = 1 + rng.below(3); k > 0; --k) mutate_structure(j, rng);
     const std::string t = j.dump(rng.below(2) ? 2 : -1);
-    loaded += check_one(t);
+    loaded += check_one(t, inputs);
   }
   // Some mutations (an attribute, a src string) leave a working netlist, most do not.
   EXPECT_GT(loaded, 10u);

@@ -19,6 +19,7 @@
 #include "engine/simulate/simulator.hpp"
 #include "engine/simulate/stimulus.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/network_names.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -47,11 +48,7 @@ Network load(const std::string& path) {
   return std::move(*net);
 }
 
-std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
-  std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
-  return out;
-}
+using test::names;
 
 // Value codes of verilog4: 0 1 x z.
 constexpr char kV[] = "01xz";

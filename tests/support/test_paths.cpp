@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "netlists/netlist_reader.hpp"
 
@@ -21,6 +22,14 @@ bool has_shared() { return std::filesystem::is_directory(shared_dir() + "/netlis
 
 static std::string slurp(const std::string& path) {
   std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string slurp_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -51,6 +60,21 @@ Network parse_or_fail(std::string_view text, std::string_view format) {
   EXPECT_TRUE(diags.empty()) << diags.to_string();
   if (!net) throw std::runtime_error("netlist did not parse:\n" + diags.to_string());
   return std::move(*net);
+}
+
+std::string errors_of(std::string_view text, const std::string& file) {
+  Diagnostics diags;
+  auto net = parse_netlist(text, file, "", diags);
+  EXPECT_FALSE(net.has_value()) << text;
+  EXPECT_TRUE(diags.has_errors()) << text;
+  return diags.to_string();
+}
+
+std::string diagnostics_of(std::string_view text, const std::string& file) {
+  Diagnostics diags;
+  auto net = parse_netlist(text, file, "", diags);
+  EXPECT_EQ(net.has_value(), !diags.has_errors()) << diags.to_string();
+  return diags.to_string();
 }
 
 }  // namespace mvl::test

@@ -20,8 +20,18 @@ struct CommandResult {
 // Runs build/bin/mvlsim with the given argument string (shell syntax) and captures both streams.
 CommandResult run_mvlsim(const std::string& args, const std::string& stdin_text = "");
 
+// The bytes of a file; throws std::runtime_error when it cannot be read.
+std::string slurp_file(const std::string& path);
+
 // Parses netlist text with the reader of `format`, failing the test on any diagnostic.
 Network parse_or_fail(std::string_view text, std::string_view format = "native");
+
+// The diagnostics of netlist text that must not load, read as `file` by the reader of its
+// extension ("t.bench", "t.blif", ...); the test fails if a network comes out or no error does.
+std::string errors_of(std::string_view text, const std::string& file);
+// The diagnostics of netlist text that may load (warnings) or not; the test fails unless a
+// network comes out exactly when there is no error.
+std::string diagnostics_of(std::string_view text, const std::string& file);
 
 }  // namespace mvl::test
 

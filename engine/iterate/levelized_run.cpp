@@ -1,0 +1,226 @@
+// The levelized trace (spec "Iteration methods": a generalized iteration whose trace is chosen
+// as it goes). The pending equations are those with an argument that changed since they were
+// last evaluated. Step: J = the pending equations of the lowest pending rank above the previous
+// step's rank (when there is none, a new round starts at the lowest pending rank); J is evaluated
+// from the current state and committed at once, and the readers of what changed become pending.
+// An equation left out of J is not pending, so it would recompute its current value: the run is
+// solved exactly when nothing is pending.
+//
+// In the cut graph every reader of a non-cut node has a higher rank, so within a round a node is
+// evaluated at most once, after all its non-cut arguments have settled; an acyclic network (empty
+// cut) settles in one round, each node evaluated at most once. A cut node that changes makes its
+// readers pending again, possibly at lower ranks, which the next round picks up.
+//
+// Oscillation: as for every trace, once a variable passes the change limit the run goes on
+// looking for a cycle (Brent's algorithm, cycle_detect.cpp explains the budget). The state alone
+// does not determine the rest of a levelized run; the state together with the pending set does,
+// at the start of a round. So F = "one round" on (state, pending set), and the cycle reported is
+// the states at the round starts.
+#include "engine/iterate/levelized_run.hpp"
+
+#include <algorithm>
+#include <bit>
+
+namespace mvl {
+
+LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>& ranks,
+                           const IterationOptions& options)
+    : net_(net), options_(options), prog_(net) {
+  const std::size_t vars = net.var_count();
+  rank_.assign(vars, 0);
+  std::uint32_t levels = 0;
+  for (VarId v : net.nodes()) {
+    // A rank of 0 would collide with "none" in next_rank(): nodes have rank >= 1.
+    const std::uint32_t rk =
+        std::max<std::uint32_t>(v.index() < ranks.size() ? ranks[v.index()] : 1, 1);
+    rank_[v.index()] = rk;
+    levels = std::max(levels, rk);
+  }
+  std::vector<std::uint32_t> count(levels + 2, 0);
+  for (VarId v : net.nodes()) ++count[rank_[v.index()]];
+  bucket_begin_.assign(levels + 2, 0);
+  std::size_t widest = 1;
+  for (std::uint32_t r = 1; r <= levels; ++r) {
+    bucket_begin_[r + 1] = bucket_begin_[r] + count[r];
+    widest = std::max<std::size_t>(widest, count[r]);
+  }
+  bucket_size_.assign(levels + 1, 0);
+  bucket_nodes_.assign(net.nodes().size(), 0);
+  nonempty_.assign(levels / 64 + 1, 0);
+  pending_.assign(vars, 0);
+  step_node_.resize(widest);
+  step_value_.resize(widest);
+  scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
+  touched_.reserve(vars);
+  if (options_.observer != nullptr) {
+    observed_.reserve(widest);
+    observed_changed_.reserve(widest);
+  }
+}
+
+std::uint32_t LevelizedRun::next_rank(std::uint32_t from) const {
+  std::size_t w = from >> 6;
+  if (w >= nonempty_.size()) return 0;
+  std::uint64_t bits = nonempty_[w] & (~std::uint64_t{0} << (from & 63));
+  while (bits == 0) {
+    if (++w == nonempty_.size()) return 0;
+    bits = nonempty_[w];
+  }
+  return static_cast<std::uint32_t>(w * 64 + std::countr_zero(bits));
+}
+
+bool LevelizedRun::at_round_start() const {
+  return pending_total_ == 0 || last_rank_ == 0 || next_rank(last_rank_ + 1) == 0;
+}
+
+void LevelizedRun::clear_pending() {
+  for (std::uint32_t r = 1; r < bucket_size_.size(); ++r) {
+    const std::uint32_t* b = bucket_nodes_.data() + bucket_begin_[r];
+    for (std::uint32_t k = 0; k < bucket_size_[r]; ++k) pending_[b[k]] = 0;
+    bucket_size_[r] = 0;
+  }
+  std::fill(nonempty_.begin(), nonempty_.end(), 0);
+  pending_total_ = 0;
+}
+
+void LevelizedRun::run(IterationResult& r, const std::span<const VarId>* changed) {
+  if (pending_total_ != 0) clear_pending();  // left over by a failed or oscillating run
+  last_rank_ = 0;
+  over_limit_ = false;
+  if (changed == nullptr) {
+    for (VarId v : net_.nodes()) schedule(v.index());
+  } else {
+    for (VarId v : *changed)
+      for (VarId f : net_.fanout(v)) schedule(f.index());
+  }
+  while (pending_total_ != 0) {
+    if (over_limit_) return finish_oscillation(r);
+    if (!step(r)) return;
+  }
+}
+
+bool LevelizedRun::step(IterationResult& r) {
+  std::uint32_t rk = last_rank_ == 0 ? 0 : next_rank(last_rank_ + 1);
+  if (rk == 0) rk = next_rank(1);  // a new round
+  const std::uint32_t m = bucket_size_[rk];
+  const std::uint32_t* j = bucket_nodes_.data() + bucket_begin_[rk];
+  Value* state = r.state.data();
+  Value* scratch = scratch_.data();
+  std::uint32_t c = 0;
+  for (std::uint32_t k = 0; k < m; ++k) {
+    const std::uint32_t v = j[k];
+    const Value x = prog_.eval(v, state, scratch);
+    if (net_.may_fail(VarId(v))) {
+      if (auto why = net_.failure(VarId(v), r.state, scratch_)) {
+        r.evaluations += k + 1;
+        r.status = IterationStatus::failure;
+        r.failed = VarId(v);
+        r.failure = std::move(*why);
+        return false;
+      }
+    }
+    step_node_[c] = v;
+    step_value_[c] = x;
+    c += x != state[v];
+  }
+  r.evaluations += m;
+  // J leaves its bucket before the commit, which may make some of it pending again.
+  for (std::uint32_t k = 0; k < m; ++k) pending_[j[k]] = 0;
+  if (options_.observer != nullptr) {
+    observed_.clear();
+    for (std::uint32_t k = 0; k < m; ++k) observed_.push_back(VarId(j[k]));
+  }
+  pending_total_ -= m;
+  bucket_size_[rk] = 0;
+  nonempty_[rk >> 6] &= ~(std::uint64_t{1} << (rk & 63));
+  last_rank_ = rk;
+
+  std::uint32_t* changes = r.changes.data();
+  const std::uint32_t limit = options_.change_limit;
+  for (std::uint32_t i = 0; i < c; ++i) {
+    const std::uint32_t v = step_node_[i];
+    state[v] = step_value_[i];
+    if (changes[v]++ == 0) touched_.push_back(v);
+    if (changes[v] > limit) over_limit_ = true;
+    for (VarId f : net_.fanout(VarId(v))) schedule(f.index());
+  }
+  ++r.steps;
+  if (options_.observer != nullptr) {
+    observed_changed_.clear();
+    for (std::uint32_t i = 0; i < c; ++i) observed_changed_.push_back(VarId(step_node_[i]));
+    options_.observer->on_step(r.steps, observed_, observed_changed_, r.state);
+  }
+  return true;
+}
+
+bool LevelizedRun::round(IterationResult& r) {
+  do {
+    if (pending_total_ == 0) return true;
+    if (!step(r)) return true;
+  } while (!at_round_start());
+  return pending_total_ == 0;
+}
+
+namespace {
+
+std::vector<VarId> changed_since(const std::vector<std::uint32_t>& before,
+                                 const std::vector<std::uint32_t>& now) {
+  std::vector<VarId> vars;
+  for (std::size_t v = 0; v < now.size(); ++v)
+    if (now[v] != before[v]) vars.push_back(VarId(static_cast<std::uint32_t>(v)));
+  return vars;
+}
+
+}  // namespace
+
+void LevelizedRun::finish_oscillation(IterationResult& r) {
+  // The run may still settle (or fail) during the search: then that is its result.
+  auto settled = [&r] {
+    if (r.status == IterationStatus::failure) return;
+    r.status = IterationStatus::solved;
+    r.oscillating.clear();
+    r.cycle.clear();
+  };
+  while (!at_round_start())
+    if (!step(r)) return settled();
+  if (pending_total_ == 0) return settled();
+
+  const std::uint64_t max_cycle = options_.max_cycle;
+  const std::vector<std::uint32_t> window_start = r.changes;
+  const std::uint64_t budget = 2 * std::bit_ceil(std::max<std::uint64_t>(max_cycle, 1));
+  State tortoise = r.state;
+  std::vector<std::uint8_t> tortoise_pending = pending_;
+  std::uint64_t power = 1, lambda = 1, applied = 1;
+  if (round(r)) return settled();
+  bool found = true;
+  while (r.state != tortoise || pending_ != tortoise_pending) {
+    if (applied >= budget) {
+      found = false;
+      break;
+    }
+    if (power == lambda) {
+      tortoise = r.state;
+      tortoise_pending = pending_;
+      power *= 2;
+      lambda = 0;
+    }
+    if (round(r)) return settled();
+    ++applied;
+    ++lambda;
+  }
+
+  r.status = IterationStatus::oscillation;
+  if (found && lambda <= max_cycle) {
+    const std::vector<std::uint32_t> before = r.changes;
+    r.cycle.reserve(lambda);
+    for (std::uint64_t i = 0; i < lambda; ++i) {
+      r.cycle.push_back(r.state);
+      if (round(r)) return settled();
+    }
+    r.oscillating = changed_since(before, r.changes);
+  } else {
+    r.oscillating = changed_since(window_start, r.changes);
+  }
+}
+
+}  // namespace mvl

@@ -1,0 +1,72 @@
+#pragma once
+// Private to engine/iterate: the levelized trace (trace.hpp) run by an Iterator. Pending
+// equations wait in one bucket per rank of the cut graph; each step takes the whole bucket of the
+// lowest pending rank above the previous step's (a new round starts from the lowest pending rank
+// once none is above), evaluates it with the compiled program (engine/compiled) and commits it at
+// once. Everything is sized at construction: flat arrays by VarId index, bucket capacity = the
+// number of nodes of that rank, so no step and no run allocates (apart from what the result
+// reports on oscillation).
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/compiled/eval_program.hpp"
+#include "engine/iterate/iterator.hpp"
+
+namespace mvl {
+
+class LevelizedRun {
+ public:
+  LevelizedRun(const Network& net, const std::vector<std::uint32_t>& ranks,
+               const IterationOptions& options);
+
+  // r.state holds the start (every variable), r.changes is zero, r's other fields are reset.
+  // With `changed`, the pending equations are the readers of those variables (the start solved
+  // the system before they changed); without, every equation.
+  void run(IterationResult& r, const std::span<const VarId>* changed);
+  // The variables whose change count the last run raised from zero (to reset them cheaply).
+  const std::vector<std::uint32_t>& touched() const { return touched_; }
+  void clear_touched() { touched_.clear(); }
+  const EvalProgram& program() const { return prog_; }
+
+ private:
+  // One step; false when a block refused its arguments (the failure is in r, nothing committed).
+  bool step(IterationResult& r);
+  // Steps up to the end of the current round; true when the run ended (solved or failed).
+  bool round(IterationResult& r);
+  // The next step starts a new round (also true when nothing is pending).
+  bool at_round_start() const;
+  void finish_oscillation(IterationResult& r);
+  void schedule(std::uint32_t node) {
+    if (pending_[node]) return;
+    pending_[node] = 1;
+    const std::uint32_t rk = rank_[node];
+    bucket_nodes_[bucket_begin_[rk] + bucket_size_[rk]++] = node;
+    nonempty_[rk >> 6] |= std::uint64_t{1} << (rk & 63);
+    ++pending_total_;
+  }
+  // The lowest rank >= from with a pending equation, 0 when there is none.
+  std::uint32_t next_rank(std::uint32_t from) const;
+  void clear_pending();
+
+  const Network& net_;
+  IterationOptions options_;
+  EvalProgram prog_;
+  std::vector<std::uint32_t> rank_;          // by VarId index
+  std::vector<std::uint32_t> bucket_begin_;  // by rank, 0..L+1
+  std::vector<std::uint32_t> bucket_size_;   // by rank
+  std::vector<std::uint32_t> bucket_nodes_;
+  std::vector<std::uint64_t> nonempty_;  // bit r: bucket r holds a pending equation
+  std::vector<std::uint8_t> pending_;    // by VarId index
+  std::size_t pending_total_ = 0;
+  std::uint32_t last_rank_ = 0;  // rank of the previous step of this round; 0 at its start
+  bool over_limit_ = false;
+  // The values of one step that differ from the state, before the commit.
+  std::vector<std::uint32_t> step_node_;
+  std::vector<Value> step_value_;
+  std::vector<VarId> observed_, observed_changed_;  // for the StepObserver only
+  std::vector<Value> scratch_;
+  std::vector<std::uint32_t> touched_;
+};
+
+}  // namespace mvl
