@@ -54,7 +54,7 @@ struct CompiledModel {
   VarId input, output;
   std::vector<VarId> states;  // x_1 .. x_n
   std::vector<VarId> status;  // the *_ovf nodes
-  StateSpace continuous;
+  RealizedStateSpace continuous;
   CompileOptions options;
   Trace trace() const { return Trace::seidel(order); }
 };

@@ -19,7 +19,7 @@ const char* realization_name(Realization r) {
   return r == Realization::companion ? "companion" : "cascade";
 }
 
-std::complex<double> StateSpace::response(std::complex<double> s) const {
+std::complex<double> RealizedStateSpace::response(std::complex<double> s) const {
   const auto N = static_cast<Eigen::Index>(n);
   Eigen::MatrixXcd m(N, N);
   Eigen::VectorXcd bv(N), cv(N);
@@ -34,11 +34,11 @@ std::complex<double> StateSpace::response(std::complex<double> s) const {
 
 namespace {
 
-StateSpace companion(const ContinuousSystem& sys) {
+RealizedStateSpace companion(const ContinuousSystem& sys) {
   const int n = degree(sys.d);
   const auto N = static_cast<std::size_t>(n);
   const double lead = sys.d[N];
-  StateSpace ss;
+  RealizedStateSpace ss;
   ss.n = N;
   ss.a.assign(N * N, 0.0);
   // A biproper W = b0 + C'/D: the companion form realizes the strictly proper C'/D.
@@ -57,7 +57,7 @@ StateSpace companion(const ContinuousSystem& sys) {
   return ss;
 }
 
-std::optional<StateSpace> cascade(const ContinuousSystem& sys, Diagnostics& diags) {
+std::optional<RealizedStateSpace> cascade(const ContinuousSystem& sys, Diagnostics& diags) {
   std::size_t n = 0;
   for (std::size_t l = 0; l < sys.links.size(); ++l) {
     const int dd = degree(sys.links[l].den), nd = degree(sys.links[l].num);
@@ -70,7 +70,7 @@ std::optional<StateSpace> cascade(const ContinuousSystem& sys, Diagnostics& diag
     }
     n += static_cast<std::size_t>(dd);
   }
-  StateSpace ss;
+  RealizedStateSpace ss;
   ss.n = n;
   ss.a.assign(n * n, 0.0);
   ss.b.assign(n, 0.0);
@@ -124,7 +124,8 @@ std::optional<StateSpace> cascade(const ContinuousSystem& sys, Diagnostics& diag
 
 }  // namespace
 
-std::optional<StateSpace> realize(const ContinuousSystem& sys, Realization r, Diagnostics& diags) {
+std::optional<RealizedStateSpace> realize(const ContinuousSystem& sys, Realization r,
+                                          Diagnostics& diags) {
   const int n = degree(sys.d);
   if (n < 1 || degree(sys.c) > n) {
     diags.error(codes::kBadParameter, {},

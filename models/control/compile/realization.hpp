@@ -22,7 +22,9 @@ enum class Realization { companion, cascade };
 std::optional<Realization> parse_realization(std::string_view name);
 const char* realization_name(Realization r);
 
-struct StateSpace {
+// The state equations of a realization (named apart from c2d.hpp's StateSpace: one name for two
+// classes in one namespace is an ODR violation, and the linker then picks one destructor).
+struct RealizedStateSpace {
   std::size_t n = 0;
   std::vector<double> a;  // n x n by rows: a[i*n + j]
   std::vector<double> b, c;
@@ -35,6 +37,7 @@ struct StateSpace {
 
 // nullopt + an E008 diagnostic when the form is not available (cascade of a system given as C/D
 // only, a link of degree > 2 or not proper, an improper W).
-std::optional<StateSpace> realize(const ContinuousSystem& sys, Realization r, Diagnostics& diags);
+std::optional<RealizedStateSpace> realize(const ContinuousSystem& sys, Realization r,
+                                          Diagnostics& diags);
 
 }  // namespace mvl::control
