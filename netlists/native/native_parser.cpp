@@ -345,9 +345,10 @@ bool NativeParser::node_decl(bool is_register) {
   std::optional<BlockParam> init;
   if (is_register && lex_.peek().is(TokenKind::word) && lex_.peek().text == "init") {
     lex_.next();
-    if (!lex_.peek().is(TokenKind::word)) return syntax_error("an initial value after 'init'");
-    const Token v = lex_.next();
-    init = BlockParam{std::string(v.text), lex_.loc(v)};
+    if (!lex_.peek().is(TokenKind::word) && !lex_.peek().is_punct('-'))
+      return syntax_error("an initial value after 'init'");
+    init = signed_value();
+    if (!init) return false;
   }
   if (!end_of_statement(init ? "the initial value" : table ? "the table" : "the arguments"))
     return false;
@@ -359,6 +360,38 @@ bool NativeParser::node_decl(bool is_register) {
   return true;
 }
 
+// A value that may hold '-' (the lexer's punctuation): words and '-' written without spaces
+// between them read as one value, so `-0.5`, `1e-3` and `-2e-3` are parameters. The current
+// token is a word or '-'; nullopt after reporting a '-' not followed at once by a word.
+std::optional<BlockParam> NativeParser::signed_value() {
+  auto adjacent_word = [](const Token& a, const Token& b) {
+    return b.is(TokenKind::word) && b.line == a.line && b.column == a.column + a.text.size();
+  };
+  auto dash_error = [this]() -> std::optional<BlockParam> {
+    syntax_error("a number right after '-' (a negative value is written without a space: -0.5)");
+    return std::nullopt;
+  };
+  const Token first = lex_.peek();
+  std::string text;
+  if (first.is_punct('-')) {
+    lex_.next();
+    if (!adjacent_word(first, lex_.peek())) return dash_error();
+    text = "-";
+  }
+  Token last = lex_.next();
+  text += last.text;
+  while (lex_.peek().is_punct('-')) {
+    const Token dash = lex_.peek();
+    if (dash.column != last.column + last.text.size() || dash.line != last.line) break;
+    lex_.next();
+    if (!adjacent_word(dash, lex_.peek())) return dash_error();
+    last = lex_.next();
+    text += '-';
+    text += last.text;
+  }
+  return BlockParam{std::move(text), lex_.loc(first)};
+}
+
 // [ p, ... ]  (may be empty)
 bool NativeParser::params(EquationSpec& eq) {
   lex_.next();  // '['
@@ -367,9 +400,11 @@ bool NativeParser::params(EquationSpec& eq) {
     return true;
   }
   for (;;) {
-    if (!lex_.peek().is(TokenKind::word)) return syntax_error("a parameter");
-    const Token p = lex_.next();
-    eq.params.push_back(BlockParam{std::string(p.text), lex_.loc(p)});
+    if (!lex_.peek().is(TokenKind::word) && !lex_.peek().is_punct('-'))
+      return syntax_error("a parameter");
+    auto p = signed_value();
+    if (!p) return false;
+    eq.params.push_back(std::move(*p));
     if (lex_.peek().is_punct(']')) break;
     if (!lex_.peek().is_punct(',')) return syntax_error("',' or ']' after a parameter");
     lex_.next();

@@ -46,6 +46,7 @@ class NativeParser {
   bool node_decl(bool is_register);
   bool output_decl();
   bool params(EquationSpec& eq);
+  std::optional<BlockParam> signed_value();
   bool args(EquationSpec& eq);
   bool table_body(EquationSpec& eq, const Token& open);  // native_table.cpp
   bool table_row(EquationSpec& eq);                      // native_table.cpp

@@ -3,14 +3,20 @@
 // and the seed's reported points (spec adequacy.md, "What the seed reports").
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "engine/simulate/simulator.hpp"
+#include "models/control/analysis/km.hpp"
 #include "models/control/analysis/substitution.hpp"
 #include "models/control/compile/compiler.hpp"
 #include "models/control/compile/z_domain.hpp"
 #include "models/control/experiment/sine_experiment.hpp"
 #include "models/control/experiment/threshold.hpp"
+#include "models/control/fixed_point/real_domain.hpp"
+#include "netlists/netlist_reader.hpp"
+#include "support/test_paths.hpp"
 
 namespace mvl::control {
 namespace {
@@ -211,6 +217,91 @@ TEST(ControlCompile, TheTraceIsTheSeidelOrderAndEveryDelayedViewIsARegister) {
   EXPECT_FALSE(reads(r1, "x2_d1"));
 }
 
+// Classic RK4 for x1' = x2, x2' = f, written here from its stages (k1..k4) with the step h = 2T:
+// the stage at t reads f[k-2], the two at t + h/2 read f[k-1], the one at t + h reads f[k].
+std::array<double, 2> rk4_step(std::array<double, 2> x, double f0, double fh, double f1, double h) {
+  auto F = [](std::array<double, 2> s, double f) { return std::array<double, 2>{s[1], f}; };
+  auto add = [](std::array<double, 2> a, std::array<double, 2> b, double k) {
+    return std::array<double, 2>{a[0] + k * b[0], a[1] + k * b[1]};
+  };
+  const auto k1 = F(x, f0), k2 = F(add(x, k1, h / 2), fh), k3 = F(add(x, k2, h / 2), fh),
+             k4 = F(add(x, k3, h), f1);
+  return {x[0] + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]),
+          x[1] + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])};
+}
+
+TEST(ControlCompile, Rk4DoubleIntegratorRunsTheRungeKuttaStages) {
+  CompileOptions o;
+  o.scheme = Scheme::rk4;
+  o.T = 0.05;
+  Diagnostics d;
+  const auto m = compile_double_integrator(o, d);
+  ASSERT_TRUE(m) << d.to_string();
+  // The history registers of the step 2T.
+  for (const char* r : {"f_d1", "f_d2", "x1_d1", "x1_d2", "x2_d1", "x2_d2"})
+    EXPECT_TRUE(m->net.find(r) && m->net.is_register(*m->net.find(r))) << r;
+  Simulator sim(m->net, m->trace());
+  sim.reset(true);
+  std::vector<double> f(200);
+  for (std::size_t k = 0; k < f.size(); ++k) f[k] = std::sin(0.37 * k) + 0.2 * std::cos(1.9 * k);
+  // Two interleaved RK sequences (even and odd tacts), each from rest.
+  std::vector<std::array<double, 2>> x(f.size());
+  auto at = [&](std::size_t k, int back) {
+    return k >= static_cast<std::size_t>(back) ? f[k - back] : 0.0;
+  };
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const std::array<double, 2> prev = k >= 2 ? x[k - 2] : std::array<double, 2>{0, 0};
+    x[k] = rk4_step(prev, at(k, 2), at(k, 1), f[k], 2 * o.T);
+    const Value in[] = {real_code(f[k])};
+    ASSERT_EQ(sim.settle(in).status, IterationStatus::solved);
+    EXPECT_NEAR(real_value(sim.state()[m->output.index()]), x[k][0], 1e-12) << k;
+    EXPECT_NEAR(real_value(sim.state()[m->states[1].index()]), x[k][1], 1e-12) << k;
+    ASSERT_TRUE(sim.clock());
+  }
+}
+
+TEST(ControlCompile, Rk4ExampleNetlistIsTheCompiledNetwork) {
+  // netlists/examples/control/rk4_double_integrator.mvl, written by hand with the same blocks and
+  // registers (T = 0.05), under a unit step: the same x1 and x2 as the RK stages at every tact.
+  Diagnostics d;
+  auto net = load_netlist(test::example("control/rk4_double_integrator.mvl"), d);
+  ASSERT_TRUE(net) << d.to_string();
+  Simulator sim(*net, Trace::event(*net));
+  sim.reset();
+  std::vector<std::array<double, 2>> x(8);
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::array<double, 2> prev = k >= 2 ? x[k - 2] : std::array<double, 2>{0, 0};
+    x[k] = rk4_step(prev, k >= 2 ? 1 : 0, k >= 1 ? 1 : 0, 1, 0.1);
+    const Value in[] = {real_code(1)};
+    ASSERT_EQ(sim.settle(in).status, IterationStatus::solved);
+    EXPECT_NEAR(real_value(sim.state()[net->find("x1")->index()]), x[k][0], 1e-15) << k;
+    EXPECT_NEAR(real_value(sim.state()[net->find("x2")->index()]), x[k][1], 1e-15) << k;
+    ASSERT_TRUE(sim.clock());
+  }
+}
+
+TEST(ControlCompile, Rk4NetworkTransferFunctionIsTheClosedForm) {
+  // (j w)^2 H(e^{j w T}) of the compiled network equals mu of rk4 (spec: W_rk-2, whose x1
+  // numerator is z(z^2 + z + 1)), and H is (4/3) T^2 z (z^2 + z + 1) / (z^2 - 1)^2.
+  CompileOptions o;
+  o.scheme = Scheme::rk4;
+  o.T = 0.02;
+  Diagnostics d;
+  const auto m = compile_double_integrator(o, d);
+  ASSERT_TRUE(m) << d.to_string();
+  const auto ds = digital_state_space(*m);
+  ASSERT_TRUE(ds);
+  for (double wbar = 0.05; wbar < kPi - 0.1; wbar += 0.137) {
+    const double w = wbar / o.T;
+    const std::complex<double> jw(0, w), z = std::polar(1.0, wbar);
+    const auto h = ds->response(w, o.T);
+    EXPECT_LT(rel(jw * jw * h, scheme_gain(Scheme::rk4, wbar)), 1e-9) << wbar;
+    const auto closed =
+        4.0 / 3 * o.T * o.T * z * (z * z + z + 1.0) / ((z * z - 1.0) * (z * z - 1.0));
+    EXPECT_LT(rel(h, closed), 1e-9) << wbar;
+  }
+}
+
 TEST(ControlCompile, BadOptionsAreErrors) {
   CompileOptions o;
   o.T = 0.01;
@@ -224,6 +315,11 @@ TEST(ControlCompile, BadOptionsAreErrors) {
   o.order = {7, 6, 5, 4, 3, 2, 2};
   EXPECT_FALSE(compile_system(wh_system(), o, d));
   EXPECT_NE(d.to_string().find("every state 1..7 once"), std::string::npos) << d.to_string();
+  EXPECT_FALSE(compile_double_integrator(o, d));  // trap
+  EXPECT_NE(d.to_string().find("compiled with rk4, not trap"), std::string::npos);
+  o.scheme = Scheme::rk4;
+  o.T = -1;
+  EXPECT_FALSE(compile_double_integrator(o, d));
 }
 
 }  // namespace

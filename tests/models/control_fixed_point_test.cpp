@@ -243,6 +243,20 @@ TEST(ControlBlocks, RealBlocksComputeDoubles) {
   EXPECT_NEAR(real_value(solve.block->eval(e)), 1.0, 1e-15);
 }
 
+TEST(ControlBlocks, Rk4BlocksAreTheSeedsEquations) {
+  const auto r = real_domain();
+  const std::vector<const Domain*> four(4, r.get());
+  auto x1 = build("rk4_x1", {"0.5"}, four, r.get());
+  auto x2 = build("rk4_x2", {"0.5"}, four, r.get());
+  ASSERT_TRUE(x1.block && x2.block) << x1.diags.to_string() << x2.diags.to_string();
+  // x1[k-2] = 1, x2[k-2] = 2, f[k-2] = 3, f[k-1] = 4: 1 + 2*0.5*2 + (2/3)(0.25)(3 + 8).
+  const Value a1[] = {real_code(1), real_code(2), real_code(3), real_code(4)};
+  EXPECT_DOUBLE_EQ(real_value(x1.block->eval(a1)), 1 + 2 + 2.0 / 3 * 0.25 * 11);
+  // x2[k-2] = 1, f[k] = 2, f[k-1] = 3, f[k-2] = 4: 1 + (0.5/3)(2 + 12 + 4).
+  EXPECT_DOUBLE_EQ(real_value(x2.block->eval(a1)), 1 + 0.5 / 3 * 18);
+  EXPECT_FALSE(build("rk4_x1", {}, four, r.get()).block);
+}
+
 TEST(ControlBlocks, DomainAndParameterErrors) {
   const auto r = real_domain();
   const auto q = make_q_domain("w", fmt_q(3, 4), nullptr);
@@ -257,7 +271,8 @@ TEST(ControlBlocks, DomainAndParameterErrors) {
       {build("gain", {"abc"}, {r.get()}, r.get()), "E008", "must be a finite decimal number"},
       {build("gain", {}, {r.get()}, r.get()), "E008", "takes 1 parameter"},
       {build("lincomb", {"1"}, {bit.get()}, bit.get()), "E007", "must be 'real' or a q(m,n)"},
-      {build("integ", {"rk4", "0.1"}, {r.get(), r.get(), r.get()}, r.get()), "E008", "scheme"},
+      {build("integ", {"rk4", "0.1"}, {r.get(), r.get(), r.get()}, r.get()), "E008",
+       "the blocks rk4_x1 and rk4_x2"},
       {build("integ", {"simp13", "0.1"}, {r.get(), r.get(), r.get()}, r.get()), "E006",
        "takes 4 arguments"},
       {build("linsolve", {"2", "1", "1", "2", "2", "4"}, {r.get(), r.get()}, r.get()), "E008",

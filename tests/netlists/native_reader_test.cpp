@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "models/control/fixed_point/real_domain.hpp"
 #include "netlists/netlist_reader.hpp"
 #include "support/network_names.hpp"
 #include "support/test_paths.hpp"
@@ -20,6 +21,9 @@ using test::parse_or_fail;
 using test::names;
 
 using test::var;
+
+using control::real_code;
+using control::real_value;
 
 // Reads text that must fail and returns every diagnostic, one per line.
 std::string errors_of(std::string_view text) { return test::errors_of(text, "t.mvl"); }
@@ -380,6 +384,37 @@ TEST(NativeReader, MissingFileAndUnknownFormat) {
   ASSERT_EQ(unknown.items().size(), 1u);
   EXPECT_EQ(unknown.items()[0].code, "E024");
   EXPECT_EQ(unknown.items()[0].message, "unknown netlist format 'verilog'");
+}
+
+// '-' is punctuation, yet a parameter or an initial value written with '-' and no space reads as
+// one value (FORMAT.md, "Tokens"): -0.5, 1e-3, -2e-3.
+TEST(NativeReader, NegativeParametersAndInitialValues) {
+  auto net = parse_or_fail(R"(input a : real
+node y : real = lincomb[-0.5,1e-3](a, r)
+node g : real = gain[-2e-3](a)
+register r : real = delay(y) init -1.25
+output y, g
+)",
+                           "native");
+  State s = net.first_state();
+  s[var(net, "a").index()] = real_code(4);
+  s[var(net, "r").index()] = real_code(-1.25);
+  std::vector<Value> scratch(net.max_arity() + 1);
+  EXPECT_EQ(real_value(net.eval(var(net, "y"), s, scratch)), -0.5 * 4 + 1e-3 * -1.25);
+  EXPECT_EQ(real_value(net.eval(var(net, "g"), s, scratch)), -2e-3 * 4);
+  EXPECT_EQ(real_value(net.initial_value(var(net, "r"))), -1.25);
+  EXPECT_TRUE(net.initial_given(var(net, "r")));
+}
+
+TEST(NativeReader, ADashWithASpaceIsAnError) {
+  EXPECT_EQ(errors_of("input a : real\nnode g : real = gain[- 2](a)"),
+            "t.mvl:2:24: error[E001]: expected a number right after '-' (a negative value is "
+            "written without a space: -0.5), found '2'\n");
+  EXPECT_EQ(errors_of("input a : real\nnode g : real = gain[1e- 3](a)"),
+            "t.mvl:2:26: error[E001]: expected a number right after '-' (a negative value is "
+            "written without a space: -0.5), found '3'\n");
+  EXPECT_EQ(errors_of("input a : real\nnode g : real = gain[2 -3](a)"),
+            "t.mvl:2:24: error[E001]: expected ',' or ']' after a parameter, found '-'\n");
 }
 
 }  // namespace

@@ -6,7 +6,11 @@
 //       schemes"); y_k = y[n-k] and r1..rm = r[n-1..n-m] are the history registers the compiler
 //       builds around it;
 //   linsolve[N,I,a11,..,aNN](e1..eN) = component I of A^-1 e: the block that solves a link's
-//       algebraic loop within the tact (policy `implicit`); A is inverted once, at build time.
+//       algebraic loop within the tact (policy `implicit`); A is inverted once, at build time;
+//   rk4_x1[T](x1[k-2], x2[k-2], f[k-2], f[k-1]) = x1[k-2] + 2T x2[k-2] + (2/3)T^2 (f[k-2] +
+//       2 f[k-1]) and rk4_x2[T](x2[k-2], f[k], f[k-1], f[k-2]) = x2[k-2] + (T/3)(f[k-2] + 4 f[k-1]
+//       + f[k]): classic Runge-Kutta 4 for the double integrator x'' = f with the step 2T, the
+//       half-step stages reading the sample in between (the seed's equations before W_rk-2).
 // Each has a twin KIND_ovf taking the same parameters and arguments plus, last, the node of the
 // result: its output (qstatus, or a 2-valued domain) is the status of the fit into that node's
 // format: ok, sat (saturated) or wrap (wrapped). Over `real`, sat means a non-finite result.
@@ -107,8 +111,9 @@ std::optional<std::vector<double>> integ_k(const BlockSpec& spec, std::size_t n,
   const auto s = parse_scheme(spec.params[0].text);
   if (!s || *s == Scheme::rk4) {
     param_error(spec, 0, diags,
-                fmt::format("the scheme is one of rect, trap, simp13, simp38, weddle, not '{}'",
-                            spec.params[0].text));
+                fmt::format("the scheme is one of rect, trap, simp13, simp38, weddle, not '{}'{}",
+                            spec.params[0].text,
+                            s ? " (rk4 integrates x'' = f: the blocks rk4_x1 and rk4_x2)" : ""));
     return std::nullopt;
   }
   const auto t = param_real(spec, 1, "the sampling period T", diags);
@@ -125,6 +130,26 @@ std::optional<std::vector<double>> integ_k(const BlockSpec& spec, std::size_t n,
   std::vector<double> k{1.0};
   for (double b : c.b) k.push_back(*t * b);
   return k;
+}
+
+std::optional<double> rk4_period(const BlockSpec& spec, Diagnostics& diags) {
+  if (!require_params(spec, 1, "the sampling period T", diags)) return std::nullopt;
+  return param_real(spec, 0, "the sampling period T", diags);
+}
+
+std::optional<std::vector<double>> rk4_x1_k(const BlockSpec& spec, std::size_t,
+                                            Diagnostics& diags) {
+  const auto t = rk4_period(spec, diags);
+  if (!t) return std::nullopt;
+  const double tt = *t * *t;
+  return std::vector<double>{1.0, 2 * *t, 2 * tt / 3, 4 * tt / 3};
+}
+
+std::optional<std::vector<double>> rk4_x2_k(const BlockSpec& spec, std::size_t,
+                                            Diagnostics& diags) {
+  const auto t = rk4_period(spec, diags);
+  if (!t) return std::nullopt;
+  return std::vector<double>{1.0, *t / 3, 4 * *t / 3, *t / 3};
 }
 
 std::optional<std::vector<double>> linsolve_k(const BlockSpec& spec, std::size_t n,
@@ -184,6 +209,13 @@ const Registered kNumSub{"num_sub", "a - b over real or q(m,n) words (rounded, s
 const Registered kGain{"gain", "k x, constant gain over real or q(m,n) words", 1, 1, &gain_k};
 const Registered kInteg{"integ", "one step of an integration scheme: y[n-k] + T sum b_i r[n-i]", 3,
                         SIZE_MAX, &integ_k};
+const Registered kRk4X1{"rk4_x1",
+                        "RK4 position of x'' = f: x1[k-2] + 2T x2[k-2] + (2/3)T^2 (f[k-2] + "
+                        "2 f[k-1])",
+                        4, 4, &rk4_x1_k};
+const Registered kRk4X2{"rk4_x2",
+                        "RK4 velocity of x'' = f: x2[k-2] + (T/3)(f[k] + 4 f[k-1] + f[k-2])", 4, 4,
+                        &rk4_x2_k};
 const Registered kLinsolve{"linsolve", "component I of A^-1 e (an algebraic loop solved)", 1,
                            SIZE_MAX, &linsolve_k};
 

@@ -78,6 +78,40 @@ class Emitter {
 
 std::string xname(std::size_t i) { return fmt::format("x{}", i + 1); }
 
+bool check_period(double t, Diagnostics& diags) {
+  if (t > 0 && std::isfinite(t)) return true;
+  diags.error(codes::kBadParameter, {}, fmt::format("the sampling period must be > 0, not {}", t));
+  return false;
+}
+
+// The value domain of every node: the word format, or `real`.
+std::optional<DomainId> add_value_domain(NetworkBuilder& b, const CompileOptions& opt,
+                                         Diagnostics& diags) {
+  if (!opt.word) return b.add_domain(real_domain(), {}, diags);
+  std::string why;
+  auto qd = make_q_domain("word", *opt.word, &why);
+  if (!qd) {
+    diags.error(codes::kBadDomain, {}, why);
+    return std::nullopt;
+  }
+  return b.add_domain(qd, {}, diags);
+}
+
+// Builds the network (output `y`, input `f`) and names its trace, states x1..xn and status nodes.
+std::optional<CompiledModel> finish(NetworkBuilder& b, const Emitter& e, RealizedStateSpace ss,
+                                    const CompileOptions& opt, Diagnostics& diags) {
+  b.add_output("y", {});
+  auto net = b.build(diags);
+  if (!net) return std::nullopt;
+  CompiledModel cm{std::move(*net), {}, {}, {}, {}, {}, std::move(ss), opt};
+  for (const auto& name : e.order) cm.order.push_back(*cm.net.find(name));
+  for (const auto& name : e.status) cm.status.push_back(*cm.net.find(name));
+  cm.input = *cm.net.find("f");
+  cm.output = *cm.net.find("y");
+  for (std::size_t i = 0; i < cm.continuous.n; ++i) cm.states.push_back(*cm.net.find(xname(i)));
+  return cm;
+}
+
 }  // namespace
 
 std::optional<CompiledModel> compile_system(const ContinuousSystem& sys, const CompileOptions& opt,
@@ -88,11 +122,7 @@ std::optional<CompiledModel> compile_system(const ContinuousSystem& sys, const C
                 "trap, simp13, simp38 or weddle");
     return std::nullopt;
   }
-  if (!(opt.T > 0) || !std::isfinite(opt.T)) {
-    diags.error(codes::kBadParameter, {},
-                fmt::format("the sampling period must be > 0, not {}", opt.T));
-    return std::nullopt;
-  }
+  if (!check_period(opt.T, diags)) return std::nullopt;
   // Step 1: the continuous realization.
   auto ss = realize(sys, opt.realization, diags);
   if (!ss) return std::nullopt;
@@ -145,21 +175,11 @@ std::optional<CompiledModel> compile_system(const ContinuousSystem& sys, const C
 
   // Step 3: the network.
   NetworkBuilder b;
-  DomainId dom;
-  if (opt.word) {
-    std::string why;
-    auto qd = make_q_domain("word", *opt.word, &why);
-    if (!qd) {
-      diags.error(codes::kBadDomain, {}, why);
-      return std::nullopt;
-    }
-    dom = b.add_domain(qd, {}, diags);
-  } else {
-    dom = b.add_domain(real_domain(), {}, diags);
-  }
-  Emitter e(b, dom, opt.status_nodes);
+  auto dom = add_value_domain(b, opt, diags);
+  if (!dom) return std::nullopt;
+  Emitter e(b, *dom, opt.status_nodes);
   if (opt.status_nodes) e.set_status_domain(b.add_domain(qstatus_domain(), {}, diags));
-  b.add_input("f", dom, {});
+  b.add_input("f", *dom, {});
   if (f_in == "f_d1") e.reg("f_d1", "f");
   auto xd = [](std::size_t i, std::size_t l) { return fmt::format("x{}_d{}", i + 1, l); };
   auto rd = [](std::size_t i, std::size_t l) { return fmt::format("r{}_d{}", i + 1, l); };
@@ -229,18 +249,39 @@ std::optional<CompiledModel> compile_system(const ContinuousSystem& sys, const C
     a.push_back("f");
     e.node("y", "lincomb", p, a);
   }
-  b.add_output("y", {});
-  auto net = b.build(diags);
-  if (!net) return std::nullopt;
-
   // Step 4: the trace (the emission order is already topological) and the named variables.
-  CompiledModel cm{std::move(*net), {}, {}, {}, {}, {}, *ss, opt};
-  for (const auto& name : e.order) cm.order.push_back(*cm.net.find(name));
-  for (const auto& name : e.status) cm.status.push_back(*cm.net.find(name));
-  cm.input = *cm.net.find("f");
-  cm.output = *cm.net.find("y");
-  for (std::size_t i = 0; i < n; ++i) cm.states.push_back(*cm.net.find(xname(i)));
-  return cm;
+  return finish(b, e, std::move(*ss), opt, diags);
+}
+
+std::optional<CompiledModel> compile_double_integrator(const CompileOptions& opt,
+                                                       Diagnostics& diags) {
+  if (opt.scheme != Scheme::rk4) {
+    diags.error(
+        codes::kBadParameter, {},
+        fmt::format("the double integrator is compiled with rk4, not {}", scheme_name(opt.scheme)));
+    return std::nullopt;
+  }
+  if (!check_period(opt.T, diags)) return std::nullopt;
+  NetworkBuilder b;
+  auto dom = add_value_domain(b, opt, diags);
+  if (!dom) return std::nullopt;
+  Emitter e(b, *dom, opt.status_nodes);
+  if (opt.status_nodes) e.set_status_domain(b.add_domain(qstatus_domain(), {}, diags));
+  b.add_input("f", *dom, {});
+  for (const char* v : {"f", "x1", "x2"}) {
+    e.reg(fmt::format("{}_d1", v), v);
+    e.reg(fmt::format("{}_d2", v), fmt::format("{}_d1", v));
+  }
+  e.node("x2", "rk4_x2", {num(opt.T)}, {"x2_d2", "f", "f_d1", "f_d2"});
+  e.node("x1", "rk4_x1", {num(opt.T)}, {"x1_d2", "x2_d2", "f_d2", "f_d1"});
+  e.node("y", "lincomb", {"1"}, {"x1"});
+  RealizedStateSpace ss;
+  ss.n = 2;
+  ss.a = {0, 1, 0, 0};
+  ss.b = {0, 1};
+  ss.c = {1, 0};
+  ss.groups = {{0, 1}};
+  return finish(b, e, std::move(ss), opt, diags);
 }
 
 }  // namespace mvl::control

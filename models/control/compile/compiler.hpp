@@ -38,7 +38,7 @@ const char* policy_name(Policy p);
 
 struct CompileOptions {
   Realization realization = Realization::companion;
-  Scheme scheme = Scheme::trap;  // rect, trap, simp13, simp38, weddle (not rk4)
+  Scheme scheme = Scheme::trap;  // rect, trap, simp13, simp38, weddle; rk4: double integrator
   Policy policy = Policy::seidel;
   // seidel: the order of the states, 1-based numbers (x_7 = 7); empty = n, n-1, .., 1.
   std::vector<std::size_t> order;
@@ -63,5 +63,12 @@ struct CompiledModel {
 // a seidel order that does not list every state once.
 std::optional<CompiledModel> compile_system(const ContinuousSystem& sys,
                                             const CompileOptions& options, Diagnostics& diags);
+
+// The double integrator x'' = f (x1' = x2, x2' = f, y = x1) by classic Runge-Kutta 4 (scheme
+// rk4; options.realization, policy and order do not apply): the blocks rk4_x1 and rk4_x2 with
+// the history registers x1_d1, x1_d2, x2_d1, x2_d2, f_d1, f_d2 (the step is 2T, so x[k] is
+// computed from x[k-2]). nullopt + E008 for another scheme or T <= 0.
+std::optional<CompiledModel> compile_double_integrator(const CompileOptions& options,
+                                                       Diagnostics& diags);
 
 }  // namespace mvl::control
