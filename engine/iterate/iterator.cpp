@@ -27,6 +27,8 @@ std::uint64_t next_token() {
 Iterator::~Iterator() = default;
 Iterator::Iterator(Iterator&&) noexcept = default;
 
+bool Iterator::sweeps() const { return levelized_ && levelized_->sweeps(); }
+
 const EvalProgram* Iterator::program() const {
   return levelized_ ? &levelized_->program() : nullptr;
 }

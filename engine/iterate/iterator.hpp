@@ -81,6 +81,9 @@ class Iterator {
   void rerun(IterationResult& result, std::span<const VarId> changed);
   // The compiled program of the levelized trace (null for the other traces).
   const EvalProgram* program() const;
+  // Whether the levelized trace runs as one sweep in rank order (levelized_run.hpp: an acyclic
+  // network, no block that may refuse, no observer).
+  bool sweeps() const;
 
  private:
   friend class IterationRun;

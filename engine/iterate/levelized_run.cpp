@@ -51,11 +51,96 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
   step_node_.resize(widest);
   step_value_.resize(widest);
   scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
-  touched_.reserve(vars);
+  touched_.assign(vars, 0);
   if (options_.observer != nullptr) {
     observed_.reserve(widest);
     observed_changed_.reserve(widest);
   }
+  build_sweep();
+}
+
+void LevelizedRun::build_sweep() {
+  if (options_.observer != nullptr || options_.change_limit == 0) return;
+  for (VarId v : net_.nodes()) {
+    if (net_.may_fail(v)) return;
+    for (VarId a : net_.args(v))
+      if (net_.is_node(a) && rank_[a.index()] >= rank_[v.index()]) return;
+  }
+  sweep_ = true;
+  const auto nodes = net_.nodes();
+  node_at_.assign(nodes.size(), 0);
+  for (std::size_t k = 0; k < nodes.size(); ++k) node_at_[k] = nodes[k].index();
+  std::stable_sort(node_at_.begin(), node_at_.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return rank_[a] < rank_[b]; });
+  rank_at_.resize(node_at_.size());
+  std::vector<std::uint32_t> pos(net_.var_count(), 0);
+  for (std::uint32_t p = 0; p < node_at_.size(); ++p) {
+    pos[node_at_[p]] = p;
+    rank_at_[p] = rank_[node_at_[p]];
+  }
+  fan_begin_.assign(net_.var_count() + 1, 0);
+  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
+    const auto readers = net_.fanout(VarId(v));
+    fan_begin_[v + 1] = fan_begin_[v] + static_cast<std::uint32_t>(readers.size());
+    for (VarId f : readers) fan_pos_.push_back(pos[f.index()]);
+  }
+  sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
+}
+
+void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
+  std::uint64_t* bits = sweep_bits_.data();
+  const std::size_t words = sweep_bits_.size();
+  if (changed == nullptr) {
+    for (std::size_t p = 0; p < node_at_.size(); ++p) bits[p >> 6] |= std::uint64_t{1} << (p & 63);
+  } else {
+    for (VarId v : *changed)
+      for (std::uint32_t k = fan_begin_[v.index()]; k < fan_begin_[v.index() + 1]; ++k)
+        bits[fan_pos_[k] >> 6] |= std::uint64_t{1} << (fan_pos_[k] & 63);
+  }
+  // Everything the loop reads is hoisted into locals: the stores into the state would otherwise
+  // make the compiler reload each vector's data pointer per event.
+  Value* const state = r.state.data();
+  Value* const scratch = scratch_.data();
+  std::uint32_t* const changes = r.changes.data();
+  const std::uint32_t* const node_at = node_at_.data();
+  const std::uint32_t* const rank_at = rank_at_.data();
+  const std::uint32_t* const fan_begin = fan_begin_.data();
+  const std::uint32_t* const fan_pos = fan_pos_.data();
+  std::size_t touched = touched_count_;
+  std::uint32_t* const touched_at = touched_.data();
+  std::uint64_t evaluations = 0, steps = 0;
+  std::uint32_t rank = 0;
+  // Readers sit at higher positions than what they read, so one upward scan settles the tact.
+  for (std::size_t w = 0; w < words; ++w) {
+    std::uint64_t word = bits[w];
+    while (word != 0) {
+      const std::uint32_t p =
+          static_cast<std::uint32_t>(w * 64) + static_cast<std::uint32_t>(std::countr_zero(word));
+      word &= word - 1;
+      const std::uint32_t v = node_at[p];
+      ++evaluations;
+      steps += rank_at[p] != rank;
+      rank = rank_at[p];
+      const Value x = prog_.eval(v, state, scratch);
+      if (x == state[v]) continue;
+      state[v] = x;
+      if (changes[v]++ == 0) touched_at[touched++] = v;
+      const std::uint32_t* f = fan_pos + fan_begin[v];
+      const std::uint32_t* const end = fan_pos + fan_begin[v + 1];
+      for (; f != end; ++f) {
+        // A reader in this word joins the scan at once; later words are read when reached.
+        const std::uint64_t bit = std::uint64_t{1} << (*f & 63);
+        if ((*f >> 6) == w)
+          word |= bit;
+        else
+          bits[*f >> 6] |= bit;
+      }
+    }
+    bits[w] = 0;
+  }
+  touched_count_ = touched;
+  r.evaluations += evaluations;
+  r.steps += steps;
 }
 
 std::uint32_t LevelizedRun::next_rank(std::uint32_t from) const {
@@ -84,6 +169,7 @@ void LevelizedRun::clear_pending() {
 }
 
 void LevelizedRun::run(IterationResult& r, const std::span<const VarId>* changed) {
+  if (sweep_) return sweep(r, changed);
   if (pending_total_ != 0) clear_pending();  // left over by a failed or oscillating run
   last_rank_ = 0;
   over_limit_ = false;
@@ -140,7 +226,7 @@ bool LevelizedRun::step(IterationResult& r) {
   for (std::uint32_t i = 0; i < c; ++i) {
     const std::uint32_t v = step_node_[i];
     state[v] = step_value_[i];
-    if (changes[v]++ == 0) touched_.push_back(v);
+    if (changes[v]++ == 0) touched_[touched_count_++] = v;
     if (changes[v] > limit) over_limit_ = true;
     for (VarId f : net_.fanout(VarId(v))) schedule(f.index());
   }

@@ -6,6 +6,13 @@
 // once. Everything is sized at construction: flat arrays by VarId index, bucket capacity = the
 // number of nodes of that rank, so no step and no run allocates (apart from what the result
 // reports on oscillation).
+//
+// The sweep: when every node reads only nodes of lower rank (an empty cut: no feedback within the
+// tact), no block may refuse its arguments and nothing observes the steps, a run is one pass over
+// the nodes in rank order, each evaluated at most once; then the nodes are numbered by rank
+// (positions) and the pending set is a bitmap over positions, scanned upwards, instead of buckets.
+// It computes what the buckets would, step for step (a step is a rank), with a fraction of the
+// bookkeeping per event.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -25,13 +32,16 @@ class LevelizedRun {
   // the system before they changed); without, every equation.
   void run(IterationResult& r, const std::span<const VarId>* changed);
   // The variables whose change count the last run raised from zero (to reset them cheaply).
-  const std::vector<std::uint32_t>& touched() const { return touched_; }
-  void clear_touched() { touched_.clear(); }
+  std::span<const std::uint32_t> touched() const { return {touched_.data(), touched_count_}; }
+  void clear_touched() { touched_count_ = 0; }
   const EvalProgram& program() const { return prog_; }
+  bool sweeps() const { return sweep_; }
 
  private:
   // One step; false when a block refused its arguments (the failure is in r, nothing committed).
   bool step(IterationResult& r);
+  void sweep(IterationResult& r, const std::span<const VarId>* changed);
+  void build_sweep();
   // Steps up to the end of the current round; true when the run ended (solved or failed).
   bool round(IterationResult& r);
   // The next step starts a new round (also true when nothing is pending).
@@ -66,7 +76,15 @@ class LevelizedRun {
   std::vector<Value> step_value_;
   std::vector<VarId> observed_, observed_changed_;  // for the StepObserver only
   std::vector<Value> scratch_;
-  std::vector<std::uint32_t> touched_;
+  std::vector<std::uint32_t> touched_;  // var_count() entries, the first touched_count_ in use
+  std::size_t touched_count_ = 0;
+  // The sweep (empty when it does not apply): positions in rank order.
+  bool sweep_ = false;
+  std::vector<std::uint32_t> node_at_;     // by position: the node's VarId index
+  std::vector<std::uint32_t> rank_at_;     // by position
+  std::vector<std::uint32_t> fan_begin_;   // by VarId index, var_count()+1 entries
+  std::vector<std::uint32_t> fan_pos_;     // the positions of each variable's readers
+  std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
 };
 
 }  // namespace mvl

@@ -335,5 +335,51 @@ TEST(Levelized, RerunResetsChangeCounts) {
   for (auto c : other.changes) EXPECT_EQ(c, 0u);
 }
 
+// The sweep (levelized_run.hpp: acyclic networks, no observer) against the buckets (forced by an
+// observer that records nothing): equal state, steps, evaluations and change counts at every
+// tact of random acyclic networks, incremental tacts included.
+class Silent final : public StepObserver {
+ public:
+  void on_step(std::uint64_t, std::span<const VarId>, std::span<const VarId>,
+               std::span<const Value>) override {}
+};
+
+TEST(Levelized, SweepEqualsTheBucketsStepForStep) {
+  std::mt19937_64 rng(11);
+  test::RandomNetworkOptions opt;
+  opt.require_feedback = false;
+  opt.min_inputs = 1;
+  opt.max_inputs = 4;
+  opt.max_nodes = 10;
+  Silent silent;
+  int compared = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    Network net = test::random_network(rng, opt);
+    if (test::has_feedback(net)) {
+      EXPECT_FALSE(Iterator(net, levelized(net)).sweeps()) << test::to_native_text(net);
+      continue;
+    }
+    IterationOptions observed;
+    observed.observer = &silent;
+    ASSERT_TRUE(Iterator(net, levelized(net)).sweeps());
+    ASSERT_FALSE(Iterator(net, levelized(net), observed).sweeps());
+    Simulator sweep(net, levelized(net)), buckets(net, levelized(net), observed);
+    for (int t = 0; t < 10; ++t) {
+      const std::vector<Value> in = inputs_of(net, test::random_state(net, rng));
+      const IterationResult& a = sweep.settle(in);
+      const IterationResult& b = buckets.settle(in);
+      ASSERT_EQ(a.status, IterationStatus::solved);
+      ASSERT_EQ(b.status, IterationStatus::solved);
+      EXPECT_EQ(a.state, b.state) << test::to_native_text(net);
+      EXPECT_EQ(a.steps, b.steps) << test::to_native_text(net);
+      EXPECT_EQ(a.evaluations, b.evaluations) << test::to_native_text(net);
+      EXPECT_EQ(a.changes, b.changes) << test::to_native_text(net);
+      ASSERT_TRUE(sweep.clock() && buckets.clock());
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 500);
+}
+
 }  // namespace
 }  // namespace mvl
