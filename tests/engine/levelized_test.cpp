@@ -56,12 +56,18 @@ TEST(Levelized, ParsesAndDescribes) {
 }
 
 // Acyclic networks: the one solution, each node evaluated at most once, the steps in rank order.
-TEST(Levelized, AcyclicReachesTheUniqueSolutionEvaluatingEachNodeAtMostOnce) {
-  std::mt19937_64 rng(20261212);
+// Random networks drawn without the demand for feedback (most of the small ones are acyclic).
+test::RandomNetworkOptions acyclic_options(std::uint32_t max_nodes, std::uint32_t max_inputs) {
   test::RandomNetworkOptions opt;
   opt.require_feedback = false;
-  opt.max_nodes = 9;
-  opt.max_inputs = 3;
+  opt.max_nodes = max_nodes;
+  opt.max_inputs = max_inputs;
+  return opt;
+}
+
+TEST(Levelized, AcyclicReachesTheUniqueSolutionEvaluatingEachNodeAtMostOnce) {
+  std::mt19937_64 rng(20261212);
+  test::RandomNetworkOptions opt = acyclic_options(9, 3);
   int acyclic = 0;
   opt.max_arity = 2;
   for (int trial = 0; trial < 3000 && acyclic < 300; ++trial) {
@@ -346,11 +352,8 @@ class Silent final : public StepObserver {
 
 TEST(Levelized, SweepEqualsTheBucketsStepForStep) {
   std::mt19937_64 rng(11);
-  test::RandomNetworkOptions opt;
-  opt.require_feedback = false;
+  test::RandomNetworkOptions opt = acyclic_options(10, 4);
   opt.min_inputs = 1;
-  opt.max_inputs = 4;
-  opt.max_nodes = 10;
   Silent silent;
   int compared = 0;
   for (int trial = 0; trial < 1000; ++trial) {

@@ -230,13 +230,20 @@ std::array<double, 2> rk4_step(std::array<double, 2> x, double f0, double fh, do
           x[1] + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])};
 }
 
-TEST(ControlCompile, Rk4DoubleIntegratorRunsTheRungeKuttaStages) {
+std::optional<CompiledModel> rk4_model(double T) {
   CompileOptions o;
   o.scheme = Scheme::rk4;
-  o.T = 0.05;
+  o.T = T;
   Diagnostics d;
-  const auto m = compile_double_integrator(o, d);
-  ASSERT_TRUE(m) << d.to_string();
+  auto m = compile_double_integrator(o, d);
+  EXPECT_TRUE(m) << d.to_string();
+  return m;
+}
+
+TEST(ControlCompile, Rk4DoubleIntegratorRunsTheRungeKuttaStages) {
+  const double T = 0.05;
+  const auto m = rk4_model(T);
+  ASSERT_TRUE(m);
   // The history registers of the step 2T.
   for (const char* r : {"f_d1", "f_d2", "x1_d1", "x1_d2", "x2_d1", "x2_d2"})
     EXPECT_TRUE(m->net.find(r) && m->net.is_register(*m->net.find(r))) << r;
@@ -251,7 +258,7 @@ TEST(ControlCompile, Rk4DoubleIntegratorRunsTheRungeKuttaStages) {
   };
   for (std::size_t k = 0; k < f.size(); ++k) {
     const std::array<double, 2> prev = k >= 2 ? x[k - 2] : std::array<double, 2>{0, 0};
-    x[k] = rk4_step(prev, at(k, 2), at(k, 1), f[k], 2 * o.T);
+    x[k] = rk4_step(prev, at(k, 2), at(k, 1), f[k], 2 * T);
     const Value in[] = {real_code(f[k])};
     ASSERT_EQ(sim.settle(in).status, IterationStatus::solved);
     EXPECT_NEAR(real_value(sim.state()[m->output.index()]), x[k][0], 1e-12) << k;
@@ -283,21 +290,17 @@ TEST(ControlCompile, Rk4ExampleNetlistIsTheCompiledNetwork) {
 TEST(ControlCompile, Rk4NetworkTransferFunctionIsTheClosedForm) {
   // (j w)^2 H(e^{j w T}) of the compiled network equals mu of rk4 (spec: W_rk-2, whose x1
   // numerator is z(z^2 + z + 1)), and H is (4/3) T^2 z (z^2 + z + 1) / (z^2 - 1)^2.
-  CompileOptions o;
-  o.scheme = Scheme::rk4;
-  o.T = 0.02;
-  Diagnostics d;
-  const auto m = compile_double_integrator(o, d);
-  ASSERT_TRUE(m) << d.to_string();
+  const double T = 0.02;
+  const auto m = rk4_model(T);
+  ASSERT_TRUE(m);
   const auto ds = digital_state_space(*m);
   ASSERT_TRUE(ds);
   for (double wbar = 0.05; wbar < kPi - 0.1; wbar += 0.137) {
-    const double w = wbar / o.T;
+    const double w = wbar / T;
     const std::complex<double> jw(0, w), z = std::polar(1.0, wbar);
-    const auto h = ds->response(w, o.T);
+    const auto h = ds->response(w, T);
     EXPECT_LT(rel(jw * jw * h, scheme_gain(Scheme::rk4, wbar)), 1e-9) << wbar;
-    const auto closed =
-        4.0 / 3 * o.T * o.T * z * (z * z + z + 1.0) / ((z * z - 1.0) * (z * z - 1.0));
+    const auto closed = 4.0 / 3 * T * T * z * (z * z + z + 1.0) / ((z * z - 1.0) * (z * z - 1.0));
     EXPECT_LT(rel(h, closed), 1e-9) << wbar;
   }
 }

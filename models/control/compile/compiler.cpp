@@ -84,17 +84,25 @@ bool check_period(double t, Diagnostics& diags) {
   return false;
 }
 
-// The value domain of every node: the word format, or `real`.
-std::optional<DomainId> add_value_domain(NetworkBuilder& b, const CompileOptions& opt,
-                                         Diagnostics& diags) {
-  if (!opt.word) return b.add_domain(real_domain(), {}, diags);
-  std::string why;
-  auto qd = make_q_domain("word", *opt.word, &why);
-  if (!qd) {
-    diags.error(codes::kBadDomain, {}, why);
-    return std::nullopt;
+// The value domain of every node (the word format, or `real`), the status domain, the input f.
+std::optional<Emitter> start_network(NetworkBuilder& b, const CompileOptions& opt,
+                                     Diagnostics& diags) {
+  DomainId dom;
+  if (opt.word) {
+    std::string why;
+    auto qd = make_q_domain("word", *opt.word, &why);
+    if (!qd) {
+      diags.error(codes::kBadDomain, {}, why);
+      return std::nullopt;
+    }
+    dom = b.add_domain(qd, {}, diags);
+  } else {
+    dom = b.add_domain(real_domain(), {}, diags);
   }
-  return b.add_domain(qd, {}, diags);
+  std::optional<Emitter> e(std::in_place, b, dom, opt.status_nodes);
+  if (opt.status_nodes) e->set_status_domain(b.add_domain(qstatus_domain(), {}, diags));
+  b.add_input("f", dom, {});
+  return e;
 }
 
 // Builds the network (output `y`, input `f`) and names its trace, states x1..xn and status nodes.
@@ -175,11 +183,9 @@ std::optional<CompiledModel> compile_system(const ContinuousSystem& sys, const C
 
   // Step 3: the network.
   NetworkBuilder b;
-  auto dom = add_value_domain(b, opt, diags);
-  if (!dom) return std::nullopt;
-  Emitter e(b, *dom, opt.status_nodes);
-  if (opt.status_nodes) e.set_status_domain(b.add_domain(qstatus_domain(), {}, diags));
-  b.add_input("f", *dom, {});
+  auto emitter = start_network(b, opt, diags);
+  if (!emitter) return std::nullopt;
+  Emitter& e = *emitter;
   if (f_in == "f_d1") e.reg("f_d1", "f");
   auto xd = [](std::size_t i, std::size_t l) { return fmt::format("x{}_d{}", i + 1, l); };
   auto rd = [](std::size_t i, std::size_t l) { return fmt::format("r{}_d{}", i + 1, l); };
@@ -263,11 +269,9 @@ std::optional<CompiledModel> compile_double_integrator(const CompileOptions& opt
   }
   if (!check_period(opt.T, diags)) return std::nullopt;
   NetworkBuilder b;
-  auto dom = add_value_domain(b, opt, diags);
-  if (!dom) return std::nullopt;
-  Emitter e(b, *dom, opt.status_nodes);
-  if (opt.status_nodes) e.set_status_domain(b.add_domain(qstatus_domain(), {}, diags));
-  b.add_input("f", *dom, {});
+  auto emitter = start_network(b, opt, diags);
+  if (!emitter) return std::nullopt;
+  Emitter& e = *emitter;
   for (const char* v : {"f", "x1", "x2"}) {
     e.reg(fmt::format("{}_d1", v), v);
     e.reg(fmt::format("{}_d2", v), fmt::format("{}_d1", v));
