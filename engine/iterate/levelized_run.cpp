@@ -12,11 +12,13 @@
 // readers pending again, possibly at lower ranks, which the next round picks up.
 //
 // Oscillation: as for every trace, once a variable passes the change limit the run goes on
-// looking for a cycle (Brent's algorithm, cycle_detect.cpp explains the budget). The state alone
+// looking for a cycle (Brent's algorithm, cycle_detect.hpp explains the budget). The state alone
 // does not determine the rest of a levelized run; the state together with the pending set does,
 // at the start of a round. So F = "one round" on (state, pending set), and the cycle reported is
 // the states at the round starts.
 #include "engine/iterate/levelized_run.hpp"
+
+#include "engine/iterate/cycle_detect.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -247,66 +249,20 @@ bool LevelizedRun::round(IterationResult& r) {
   return pending_total_ == 0;
 }
 
-namespace {
-
-std::vector<VarId> changed_since(const std::vector<std::uint32_t>& before,
-                                 const std::vector<std::uint32_t>& now) {
-  std::vector<VarId> vars;
-  for (std::size_t v = 0; v < now.size(); ++v)
-    if (now[v] != before[v]) vars.push_back(VarId(static_cast<std::uint32_t>(v)));
-  return vars;
-}
-
-}  // namespace
+// F = one round on (state, pending set), the cycle search of cycle_detect.hpp.
+struct LevelizedRun::Rounds {
+  LevelizedRun& run;
+  IterationResult& r;
+  bool at_period_start() const { return run.at_round_start(); }
+  bool step() { return !run.step(r) || run.pending_total_ == 0; }
+  bool period() { return run.round(r); }
+  std::vector<std::uint8_t> mark() const { return run.pending_; }
+  bool same(const std::vector<std::uint8_t>& m) const { return run.pending_ == m; }
+};
 
 void LevelizedRun::finish_oscillation(IterationResult& r) {
-  // The run may still settle (or fail) during the search: then that is its result.
-  auto settled = [&r] {
-    if (r.status == IterationStatus::failure) return;
-    r.status = IterationStatus::solved;
-    r.oscillating.clear();
-    r.cycle.clear();
-  };
-  while (!at_round_start())
-    if (!step(r)) return settled();
-  if (pending_total_ == 0) return settled();
-
-  const std::uint64_t max_cycle = options_.max_cycle;
-  const std::vector<std::uint32_t> window_start = r.changes;
-  const std::uint64_t budget = 2 * std::bit_ceil(std::max<std::uint64_t>(max_cycle, 1));
-  State tortoise = r.state;
-  std::vector<std::uint8_t> tortoise_pending = pending_;
-  std::uint64_t power = 1, lambda = 1, applied = 1;
-  if (round(r)) return settled();
-  bool found = true;
-  while (r.state != tortoise || pending_ != tortoise_pending) {
-    if (applied >= budget) {
-      found = false;
-      break;
-    }
-    if (power == lambda) {
-      tortoise = r.state;
-      tortoise_pending = pending_;
-      power *= 2;
-      lambda = 0;
-    }
-    if (round(r)) return settled();
-    ++applied;
-    ++lambda;
-  }
-
-  r.status = IterationStatus::oscillation;
-  if (found && lambda <= max_cycle) {
-    const std::vector<std::uint32_t> before = r.changes;
-    r.cycle.reserve(lambda);
-    for (std::uint64_t i = 0; i < lambda; ++i) {
-      r.cycle.push_back(r.state);
-      if (round(r)) return settled();
-    }
-    r.oscillating = changed_since(before, r.changes);
-  } else {
-    r.oscillating = changed_since(window_start, r.changes);
-  }
+  Rounds rounds{*this, r};
+  find_cycle(rounds, r, options_.max_cycle);
 }
 
 }  // namespace mvl

@@ -46,6 +46,7 @@ class LevelizedRun {
   bool round(IterationResult& r);
   // The next step starts a new round (also true when nothing is pending).
   bool at_round_start() const;
+  struct Rounds;  // the cycle search's view of a run
   void finish_oscillation(IterationResult& r);
   void schedule(std::uint32_t node) {
     if (pending_[node]) return;
