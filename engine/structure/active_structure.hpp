@@ -45,43 +45,20 @@ class Activity {
   bool fresh_ = true;
 };
 
-class ActiveStructure {
+// Structure's parts, core, cut and ranks over the edges whose argument is active (a rank is
+// 1 + the largest rank of the node's active arguments), plus the edge counts.
+class ActiveStructure : public Structure {
  public:
-  // The structure over the edges arg -> node whose argument is active in `activity`. With every
-  // argument active it is Structure::compute's.
+  ActiveStructure() = default;
+  // With every argument active it is Structure::compute's.
   static ActiveStructure compute(const Activity& activity, const CutOptions& options = {});
-
-  Part part(VarId v) const { return parts_[v.index()]; }
-  const std::vector<VarId>& input_acyclic() const { return input_acyclic_; }
-  const std::vector<VarId>& core() const { return core_; }
-  const std::vector<VarId>& output_acyclic() const { return output_acyclic_; }
-  const std::vector<std::vector<VarId>>& cyclic_components() const { return cyclic_components_; }
-  const std::vector<VarId>& cut() const { return cut_; }
-  bool is_cut(VarId v) const { return is_cut_[v.index()] != 0; }
-  std::uint64_t cut_product() const { return cut_product_; }
-  bool cut_exact() const { return cut_exact_; }
-  // As Structure::rank: inputs, registers and the outgoing half of a cut node have rank 0, a
-  // node 1 + the largest rank of its active arguments.
-  std::uint32_t rank(VarId v) const { return ranks_[v.index()]; }
-  std::uint32_t rank_count() const { return static_cast<std::uint32_t>(rank_sets_.size()); }
-  const std::vector<std::vector<VarId>>& rank_sets() const { return rank_sets_; }
-  const std::vector<VarId>& rank_order() const { return rank_order_; }
   // Edges between nodes in the active graph (arguments that are inputs or registers left out),
   // and in the static graph.
   std::size_t active_edges() const { return active_edges_; }
   std::size_t static_edges() const { return static_edges_; }
 
  private:
-  std::vector<Part> parts_;
-  std::vector<VarId> input_acyclic_, core_, output_acyclic_;
-  std::vector<std::vector<VarId>> cyclic_components_;
-  std::vector<VarId> cut_;
-  std::vector<std::uint8_t> is_cut_;
-  std::uint64_t cut_product_ = 1;
-  bool cut_exact_ = true;
-  std::vector<std::uint32_t> ranks_;
-  std::vector<std::vector<VarId>> rank_sets_;
-  std::vector<VarId> rank_order_;
+  explicit ActiveStructure(Structure s) : Structure(std::move(s)) {}
   std::size_t active_edges_ = 0, static_edges_ = 0;
 };
 

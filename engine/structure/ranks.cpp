@@ -5,50 +5,48 @@
 // rank 1.
 //
 // A longest-path pass in Kahn order over the edges that survive the cut (arg -> node with arg a
-// node outside the cut): a node is ranked once all its surviving arguments are. The fanout lists
-// name each reader once, so pending[] counts distinct arguments, matching how readers are
-// released. (boost::topological_sort is not used: it throws on cycles and gives no ranks.)
+// node outside the cut): a node is ranked once all its surviving arguments are. pending[] counts
+// edges, as the fanout lists release them (an argument read twice, twice).
+// (boost::topological_sort is not used: it throws on cycles and gives no ranks.)
 #include "engine/structure/ranks.hpp"
 
 #include <algorithm>
 
 namespace mvl::detail {
 
-RankTable compute_ranks(const Network& net, std::span<const std::uint8_t> is_cut) {
+RankTable compute_ranks(const Network& net, const NodeGraph& g,
+                        std::span<const std::uint8_t> is_cut) {
   const std::size_t n = net.var_count();
+  const auto nodes = net.nodes();
   RankTable t;
   t.ranks.assign(n, 0);
-  std::vector<std::uint32_t> pending(n, 0);
-  for (VarId v : net.nodes()) t.ranks[v.index()] = 1;
-  for (VarId u : net.nodes()) {
-    if (is_cut[u.index()]) continue;
-    for (VarId w : net.fanout(u)) ++pending[w.index()];
-  }
-
-  std::vector<VarId> ready;
-  ready.reserve(net.nodes().size());
-  for (VarId v : net.nodes()) {
-    if (pending[v.index()] == 0) ready.push_back(v);
+  std::vector<std::uint32_t> pending(nodes.size(), 0);
+  for (const auto& [reader, arg] : g.edges)
+    if (!is_cut[nodes[arg].index()]) ++pending[reader];
+  std::vector<std::uint32_t> ready;
+  ready.reserve(nodes.size());
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+    t.ranks[nodes[i].index()] = 1;
+    if (pending[i] == 0) ready.push_back(i);
   }
   for (std::size_t head = 0; head < ready.size(); ++head) {
-    const VarId u = ready[head];
-    if (is_cut[u.index()]) continue;  // its readers see its v2 half, of rank 0
-    const std::uint32_t next = t.ranks[u.index()] + 1;
-    for (VarId w : net.fanout(u)) {
-      auto& r = t.ranks[w.index()];
-      if (r < next) r = next;
-      if (--pending[w.index()] == 0) ready.push_back(w);
+    const std::uint32_t u = ready[head];
+    if (is_cut[nodes[u].index()]) continue;  // its readers see its v2 half, of rank 0
+    const std::uint32_t next = t.ranks[nodes[u].index()] + 1;
+    for (std::uint32_t e = g.out_begin[u]; e < g.out_begin[u + 1]; ++e) {
+      std::uint32_t& r = t.ranks[nodes[g.out[e]].index()];
+      r = std::max(r, next);
+      if (--pending[g.out[e]] == 0) ready.push_back(g.out[e]);
     }
   }
-  // ready.size() == nodes().size() here because the cut leaves the graph acyclic.
+  // ready.size() == nodes.size() here because the cut leaves the graph acyclic.
 
   std::uint32_t levels = 0;
-  for (VarId v : net.nodes()) levels = std::max(levels, t.ranks[v.index()]);
+  for (VarId v : nodes) levels = std::max(levels, t.ranks[v.index()]);
   t.sets.resize(levels);
-  for (std::uint32_t i = 0; i < n; ++i) {
+  for (std::uint32_t i = 0; i < n; ++i)
     if (net.is_node(VarId(i))) t.sets[t.ranks[i] - 1].push_back(VarId(i));
-  }
-  t.order.reserve(net.nodes().size());
+  t.order.reserve(nodes.size());
   for (const auto& set : t.sets) t.order.insert(t.order.end(), set.begin(), set.end());
   return t;
 }

@@ -6,6 +6,7 @@
 
 #include "engine/ids.hpp"
 #include "engine/network.hpp"
+#include "engine/structure/node_graph.hpp"
 
 namespace mvl::detail {
 
@@ -15,7 +16,8 @@ struct RankTable {
   std::vector<VarId> order;              // nodes by rank, ties by VarId
 };
 
-// is_cut by VarId; the cut must leave the structural graph acyclic.
-RankTable compute_ranks(const Network& net, std::span<const std::uint8_t> is_cut);
+// is_cut by VarId; the cut must leave the graph acyclic.
+RankTable compute_ranks(const Network& net, const NodeGraph& g,
+                        std::span<const std::uint8_t> is_cut);
 
 }  // namespace mvl::detail

@@ -1,7 +1,8 @@
 // Structure of a network (spec "Structure"), in order:
-//   1. the structural digraph G' over the nodes (edge arg -> node for every argument that is a
-//      node; inputs and registers are left out) as a Boost compressed_sparse_row_graph, and its
-//      strongly connected components (boost::strong_components);
+//   1. the structural digraph G' over the nodes (node_graph.hpp: edge arg -> node for every
+//      argument that is a node, or only those a filter keeps) as a Boost
+//      compressed_sparse_row_graph, and its strongly connected components
+//      (boost::strong_components);
 //   2. the cyclic components (several vertices, or one with a self-loop); the core is their union;
 //   3. output acyclic part = the other nodes reachable from the core, input acyclic part = the
 //   rest;
@@ -19,54 +20,33 @@
 #include "engine/structure/ranks.hpp"
 
 namespace mvl {
-namespace {
-
-using Csr = boost::compressed_sparse_row_graph<boost::directedS>;
-constexpr std::uint32_t kNone = UINT32_MAX;
-
-// SCC number of every node (kNone for inputs) and whether a node reads itself.
-struct Components {
-  std::vector<std::uint32_t> of;  // by VarId
-  std::vector<std::uint8_t> self_loop;
-  std::uint32_t count = 0;
-};
-
-Components strong_components_of(const Network& net) {
-  const auto nodes = net.nodes();
-  std::vector<std::uint32_t> dense(net.var_count(), kNone);
-  for (std::uint32_t i = 0; i < nodes.size(); ++i) dense[nodes[i].index()] = i;
-
-  Components c;
-  c.of.assign(net.var_count(), kNone);
-  c.self_loop.assign(net.var_count(), 0);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // node -> argument, by node
-  for (std::uint32_t i = 0; i < nodes.size(); ++i) {
-    for (VarId a : net.args(nodes[i])) {
-      if (dense[a.index()] == kNone) continue;  // an input
-      if (a == nodes[i]) c.self_loop[a.index()] = 1;
-      edges.emplace_back(i, dense[a.index()]);
-    }
-  }
-  if (nodes.empty()) return c;
-  const Csr g(boost::edges_are_sorted, edges.begin(), edges.end(), nodes.size());
-  std::vector<std::uint32_t> comp(nodes.size());
-  c.count = static_cast<std::uint32_t>(boost::strong_components(
-      g, boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, g))));
-  for (std::uint32_t i = 0; i < nodes.size(); ++i) c.of[nodes[i].index()] = comp[i];
-  return c;
-}
-
-}  // namespace
 
 Structure Structure::compute(const Network& net, const CutOptions& options) {
+  return compute_over(net, options, {});
+}
+
+Structure Structure::compute_over(const Network& net, const CutOptions& options,
+                                  const detail::ArgFilter& keep) {
+  using detail::kNoNode;
+  using Csr = boost::compressed_sparse_row_graph<boost::directedS>;
   const std::size_t n = net.var_count();
+  const auto nodes = net.nodes();
   Structure s;
 
-  // 1-2. Strongly connected components; the cyclic ones form the core.
-  const Components comps = strong_components_of(net);
-  std::vector<std::uint32_t> members(comps.count, 0);
-  for (VarId v : net.nodes()) ++members[comps.of[v.index()]];
-  std::vector<std::uint32_t> cyclic_index(comps.count, kNone);
+  // 1. G' (reversed) and its strongly connected components.
+  const detail::NodeGraph g = detail::build_node_graph(net, keep);
+  std::vector<std::uint32_t> comp(nodes.size(), 0);
+  std::uint32_t count = 0;
+  if (!nodes.empty()) {
+    const Csr csr(boost::edges_are_sorted, g.edges.begin(), g.edges.end(), nodes.size());
+    count = static_cast<std::uint32_t>(boost::strong_components(
+        csr,
+        boost::make_iterator_property_map(comp.begin(), boost::get(boost::vertex_index, csr))));
+  }
+
+  // 2. The cyclic components (several vertices, or one with a self-loop) form the core.
+  std::vector<std::uint32_t> members(count, 0), cyclic_index(count, kNoNode);
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) ++members[comp[i]];
   s.parts_.assign(n, Part::input_acyclic);
   for (std::uint32_t i = 0; i < n; ++i) {
     const VarId v(i);
@@ -74,10 +54,10 @@ Structure Structure::compute(const Network& net, const CutOptions& options) {
       s.parts_[i] = net.is_input(v) ? Part::input : Part::state;
       continue;
     }
-    const std::uint32_t c = comps.of[i];
-    if (members[c] < 2 && !comps.self_loop[i]) continue;
+    const std::uint32_t c = comp[g.dense[i]];
+    if (members[c] < 2 && !g.self_loop[i]) continue;
     // Components are numbered by their smallest VarId, as they are met in increasing order.
-    if (cyclic_index[c] == kNone) {
+    if (cyclic_index[c] == kNoNode) {
       cyclic_index[c] = static_cast<std::uint32_t>(s.cyclic_components_.size());
       s.cyclic_components_.emplace_back();
     }
@@ -87,14 +67,16 @@ Structure Structure::compute(const Network& net, const CutOptions& options) {
   }
 
   // 3. Everything the core reaches is the output acyclic part.
-  std::vector<VarId> stack(s.core_.begin(), s.core_.end());
+  std::vector<std::uint32_t> stack;
+  for (VarId v : s.core_) stack.push_back(g.dense[v.index()]);
   while (!stack.empty()) {
-    const VarId u = stack.back();
+    const std::uint32_t u = stack.back();
     stack.pop_back();
-    for (VarId w : net.fanout(u)) {
+    for (std::uint32_t e = g.out_begin[u]; e < g.out_begin[u + 1]; ++e) {
+      const VarId w = nodes[g.out[e]];
       if (s.parts_[w.index()] != Part::input_acyclic) continue;
       s.parts_[w.index()] = Part::output_acyclic;
-      stack.push_back(w);
+      stack.push_back(g.out[e]);
     }
   }
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -103,17 +85,16 @@ Structure Structure::compute(const Network& net, const CutOptions& options) {
   }
 
   // 4. The feedback cut of the core, on the core's own digraph.
-  std::vector<std::uint32_t> local(n, kNone);
+  std::vector<std::uint32_t> local(n, kNoNode);
   Digraph core{static_cast<std::uint32_t>(s.core_.size()), {}};
   std::vector<std::uint64_t> sizes;
   for (std::uint32_t i = 0; i < s.core_.size(); ++i) {
     local[s.core_[i].index()] = i;
     sizes.push_back(net.domain(s.core_[i]).size());
   }
-  for (VarId v : s.core_) {
-    for (VarId a : net.args(v)) {
-      if (local[a.index()] != kNone) core.edges.emplace_back(local[a.index()], local[v.index()]);
-    }
+  for (const auto& [reader, arg] : g.edges) {
+    const std::uint32_t from = local[nodes[arg].index()], to = local[nodes[reader].index()];
+    if (from != kNoNode && to != kNoNode) core.edges.emplace_back(from, to);
   }
   const CutResult cut = minimum_feedback_cut(core, sizes, options);
   s.is_cut_.assign(n, 0);
@@ -126,7 +107,7 @@ Structure Structure::compute(const Network& net, const CutOptions& options) {
   s.cut_exact_ = cut.exact;
 
   // 5. Ranks of the cut graph.
-  detail::RankTable ranks = detail::compute_ranks(net, s.is_cut_);
+  detail::RankTable ranks = detail::compute_ranks(net, g, s.is_cut_);
   s.ranks_ = std::move(ranks.ranks);
   s.rank_sets_ = std::move(ranks.sets);
   s.rank_order_ = std::move(ranks.order);

@@ -10,6 +10,7 @@
 #include "engine/ids.hpp"
 #include "engine/network.hpp"
 #include "engine/structure/feedback_cut.hpp"
+#include "engine/structure/node_graph.hpp"
 
 namespace mvl {
 
@@ -49,6 +50,11 @@ class Structure {
   const std::vector<std::vector<VarId>>& rank_sets() const { return rank_sets_; }
   // All nodes by increasing rank (ties by VarId): a topological order of the cut graph.
   const std::vector<VarId>& rank_order() const { return rank_order_; }
+
+ protected:
+  // The structure of the graph of the argument slots `keep` holds (all when empty).
+  static Structure compute_over(const Network& net, const CutOptions& options,
+                                const detail::ArgFilter& keep);
 
  private:
   std::vector<Part> parts_;

@@ -1,0 +1,29 @@
+#include "engine/structure/node_graph.hpp"
+
+namespace mvl::detail {
+
+NodeGraph build_node_graph(const Network& net, const ArgFilter& keep) {
+  const auto nodes = net.nodes();
+  NodeGraph g;
+  g.dense.assign(net.var_count(), kNoNode);
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) g.dense[nodes[i].index()] = i;
+  g.self_loop.assign(net.var_count(), 0);
+  for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+    const auto a = net.args(nodes[i]);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (g.dense[a[k].index()] == kNoNode) continue;  // an input or a register
+      if (keep && !keep(nodes[i], k)) continue;
+      if (a[k] == nodes[i]) g.self_loop[a[k].index()] = 1;
+      g.edges.emplace_back(i, g.dense[a[k].index()]);
+    }
+  }
+  g.out_begin.assign(nodes.size() + 1, 0);
+  g.out.resize(g.edges.size());
+  for (const auto& [reader, arg] : g.edges) ++g.out_begin[arg + 1];
+  for (std::size_t i = 0; i < nodes.size(); ++i) g.out_begin[i + 1] += g.out_begin[i];
+  std::vector<std::uint32_t> fill(g.out_begin.begin(), g.out_begin.end() - 1);
+  for (const auto& [reader, arg] : g.edges) g.out[fill[arg]++] = reader;
+  return g;
+}
+
+}  // namespace mvl::detail
