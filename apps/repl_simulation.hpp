@@ -1,9 +1,9 @@
 #pragma once
-// The tact loop of the REPL: the Simulator's settle, sample, clock (spec "The simulation
-// algorithm", engine/simulate/simulator.hpp) with what a debugger adds to it: input values set
-// between tacts and applied by the next settle, registers that can be overwritten, a trace that
-// can be changed without losing the state, and a record of every iteration step of a tact, so
-// that the steps can be shown one at a time (substep).
+// The tact loop of the REPL: the Simulator (engine/simulate/simulator.hpp: settle, sample, clock,
+// memories included) with what a debugger adds to it: input values set between tacts and applied
+// by the next settle, registers that can be overwritten, a trace that can be changed without
+// losing the state, and a record of every iteration step of a tact, so that the steps can be
+// shown one at a time (substep).
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -12,6 +12,7 @@
 #include "engine/iterate/iterator.hpp"
 #include "engine/iterate/trace.hpp"
 #include "engine/network.hpp"
+#include "engine/simulate/simulator.hpp"
 #include "engine/value.hpp"
 
 namespace mvl::cli {
@@ -82,28 +83,26 @@ class ReplSimulation {
   const IterationOptions& options() const { return options_; }
   // Where the simulation is: after settle, the tact's final state; after clock, with the
   // registers at their new values.
-  const State& state() const { return last_.state; }
-  const IterationResult& last() const { return last_; }
+  const State& state() const { return sim_.state(); }
+  const IterationResult& last() const { return sim_.last(); }
   const State& start() const { return start_; }
   const StepRecorder& recorder() const { return recorder_; }
   void set_step_observer(StepObserver* next) { recorder_.set_next(next); }
-  std::uint64_t tact() const { return tact_; }  // tacts settled since reset
+  std::uint64_t tact() const { return sim_.tact(); }  // tacts settled since reset
 
  private:
+  static IterationOptions observed(IterationOptions options, StepObserver* recorder) {
+    options.observer = recorder;
+    return options;
+  }
+
   const Network& net_;
   Trace trace_;
   IterationOptions options_;
   StepRecorder recorder_;
-  std::unique_ptr<Iterator> iterator_;  // rebuilt when the trace changes
-  IterationResult last_;
+  Simulator sim_;  // its iterator reports to recorder_
   State start_;
   std::vector<Value> inputs_;
-  // Evaluate every node in the next run: nothing solved since reset, or the last run ended
-  // without a solution (as in Simulator).
-  bool fresh_ = true;
-  std::vector<VarId> changed_;  // inputs and registers changed since the last settle
-  std::vector<Value> next_regs_, scratch_;
-  std::uint64_t tact_ = 0;
 };
 
 }  // namespace mvl::cli

@@ -11,7 +11,7 @@
 namespace mvl {
 
 Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
-    : net_(net), iterator_(net, std::move(trace), options), options_(options) {
+    : net_(net), iterator_(std::in_place, net, std::move(trace), options), options_(options) {
   scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
   next_regs_.resize(net.registers().size());
   memory_at_.assign(net.registers().size(), kNoMemory);
@@ -64,7 +64,7 @@ const IterationResult& Simulator::resettle() {
 }
 
 void Simulator::solve(State state) {
-  Iterator& it = active_iterator_ ? *active_iterator_ : iterator_;
+  Iterator& it = active_iterator_ ? *active_iterator_ : *iterator_;
   // rerun reuses last_'s buffers: a tact allocates nothing and touches only what changed.
   last_.state = std::move(state);
   if (fresh_)
@@ -82,7 +82,7 @@ void Simulator::solve(State state) {
 bool Simulator::clock() {
   const auto regs = net_.registers();
   // The levelized trace's compiled program has the registers' equations too.
-  const EvalProgram* program = iterator_.program();
+  const EvalProgram* program = iterator_->program();
   for (std::size_t i = 0; i < regs.size(); ++i) {
     if (memory_at_[i] != kNoMemory) continue;  // clock_memories()
     next_regs_[i] = program != nullptr
@@ -98,14 +98,18 @@ bool Simulator::clock() {
   }
   if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
-  for (std::size_t i = 0; i < regs.size(); ++i) {
-    Value& v = last_.state[regs[i].index()];
-    if (v == next_regs_[i]) continue;
-    v = next_regs_[i];
-    changed_.push_back(regs[i]);
-  }
+  for (std::size_t i = 0; i < regs.size(); ++i) set_register(regs[i], next_regs_[i]);
   return true;
 }
+
+void Simulator::set_register(VarId reg, Value v) {
+  Value& slot = last_.state[reg.index()];
+  if (slot == v) return;
+  slot = v;
+  changed_.push_back(reg);
+}
+
+void Simulator::set_trace(Trace trace) { iterator_.emplace(net_, std::move(trace), options_); }
 
 // Every memory's refusal is checked before any word changes; then each block writes its words and
 // gives its register's next value, all from the settled arguments.

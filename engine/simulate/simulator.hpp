@@ -57,6 +57,10 @@ class Simulator {
   // recomputed, and the tact is solved by the ranked trace R_1..R_L of that structure instead of
   // the trace given. Off by default; switching it on or off takes effect at the next tact.
   void set_active_structure(bool on);
+  // What a debugger adds (the REPL): a register overwritten now (it holds the value through the
+  // next tact), and another trace from the next settle on, the state kept.
+  void set_register(VarId reg, Value v);
+  void set_trace(Trace trace);
   // The tracker (its structure, recomputations and the tacts they happened at); null when off.
   const ActiveStructureTracker* active_structure() const { return active_.get(); }
 
@@ -64,7 +68,7 @@ class Simulator {
   void solve(State state);
 
   const Network& net_;
-  Iterator iterator_;
+  std::optional<Iterator> iterator_;  // always set; replaced by set_trace
   IterationResult last_;
   // Evaluate every node in the next run: nothing was solved since reset(), or the last run ended
   // without a solution (its state is not a fixed point, whatever changes next).

@@ -367,5 +367,30 @@ TEST(ReplScript, VcdStartAndStop) {
   EXPECT_EQ(lines(bad.err).size(), 2u) << bad.err;
 }
 
+// A RAM through the REPL's tact loop (the Simulator's, memories included): the write of tact 0
+// reaches the words at its clock, and the read-first port shows it from tact 1 on. `print` after
+// `step` shows the state after the clock, i.e. what `mvlsim run` samples in the next tact.
+TEST(ReplScript, RamIsWrittenAndReadBack) {
+  TempDir dir;
+  dir.write("init.hex", "0x11\n0x22\n");
+  const std::string net =
+      dir.write("r.mvl",
+                "domain a4 = word(2)\ndomain byte = word(8)\ninput addr : a4\ninput data : byte\n"
+                "input we\nregister q : byte = ram[init.hex](addr, data, we)\noutput q\n");
+  const std::string s = dir.write("s.repl",
+                                  "set addr=1 data=0x5a we=1\nstep\nprint q\nset we=0 data=0\n"
+                                  "step\nprint q\nset addr=0\nstep\nprint q\n");
+  auto r = run_mvlsim("repl " + net + " --script " + s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "tact 0: solved in 0 steps\nq=00100010\n"
+            "tact 1: solved in 0 steps\nq=01011010\n"
+            "tact 2: solved in 0 steps\nq=00010001\n");
+  const std::string stim = dir.write("r.stim", "1 0x5a 1\n1 0 0\n0 0 0\n0 0 0\n");
+  auto run = run_mvlsim("run " + net + " --stimulus " + stim);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "0 00000000\n1 00100010\n2 01011010\n3 00010001\n");
+}
+
 }  // namespace
 }  // namespace mvl::test
