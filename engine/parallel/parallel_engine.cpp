@@ -1,6 +1,6 @@
 // The pattern-parallel engine's tact loop (issue 6, item 2; spec "The simulation algorithm" run
 // on 64 x L patterns at once). Each variable owns L consecutive words per bit plane (flat arrays
-// by VarId index), so one instruction is a fixed-width loop over L words that the compiler
+// by slot), so one instruction is a fixed-width loop over L words that the compiler
 // vectorizes. Outputs go to the peers' checksum (../shared/peers/README.md) through 64 x 64 bit
 // transposes: one transpose turns 64 outputs x 64 patterns into the 64-bit chunk words of 64
 // patterns, folded in vector order (consecutive mode) or into one checksum per stream.
@@ -10,6 +10,7 @@
 
 #include <algorithm>
 
+#include "engine/parallel/binary_runs.hpp"
 #include "engine/simulate/stimulus.hpp"
 
 namespace mvl {
@@ -147,13 +148,13 @@ bool sweep(const ParallelProgram& p, std::uint64_t* s0, std::uint64_t* s1,
     std::uint64_t* o0 = s0 + std::size_t{in.out} * L;
     if constexpr (!Track) {
       if (!is_four(in.op)) {
-        std::uint64_t r0[L];
+        std::uint64_t r0[L] = {};
         eval<L>(in, args, s0, s1, r0, nullptr);
         for (int w = 0; w < L; ++w) o0[w] = r0[w];
         continue;
       }
     }
-    std::uint64_t r0[L], r1[L] = {};
+    std::uint64_t r0[L] = {}, r1[L] = {};
     eval<L>(in, args, s0, s1, r0, r1);
     if (is_four(in.op)) {
       std::uint64_t* o1 = s1 + std::size_t{in.out} * L;
@@ -172,24 +173,34 @@ bool sweep(const ParallelProgram& p, std::uint64_t* s0, std::uint64_t* s1,
   return diff != 0;
 }
 
+// One stage of the transpose: in every block of 2J rows, swaps the upper J x J sub-block of the
+// first J rows with the lower one of the next J (m selects a J-bit column block). A constant J
+// lets the compiler unroll and vectorize the loops.
+template <int J>
+inline void transpose_stage(std::uint64_t a[64], std::uint64_t m) {
+  for (int base = 0; base < 64; base += 2 * J)
+    for (int k = base; k < base + J; ++k) {
+      const std::uint64_t t = ((a[k] >> J) ^ a[k + J]) & m;
+      a[k] ^= t << J;
+      a[k + J] ^= t;
+    }
+}
+
 }  // namespace
 
 void transpose64(std::uint64_t a[64]) {
-  // Swap the off-diagonal blocks of 32, then of 16 inside each, ..., down to single bits.
-  std::uint64_t m = 0x00000000FFFFFFFFull;
-  for (int j = 32; j != 0; j >>= 1, m ^= (m << j)) {
-    for (int k = 0; k < 64; k = ((k | j) + 1) & ~j) {
-      const std::uint64_t t = ((a[k] >> j) ^ a[k | j]) & m;
-      a[k] ^= t << j;
-      a[k | j] ^= t;
-    }
-  }
+  transpose_stage<32>(a, 0x00000000FFFFFFFFull);
+  transpose_stage<16>(a, 0x0000FFFF0000FFFFull);
+  transpose_stage<8>(a, 0x00FF00FF00FF00FFull);
+  transpose_stage<4>(a, 0x0F0F0F0F0F0F0F0Full);
+  transpose_stage<2>(a, 0x3333333333333333ull);
+  transpose_stage<1>(a, 0x5555555555555555ull);
 }
 
 ParallelEngine::ParallelEngine(const Network& net, ParallelProgram program)
     : net_(net), prog_(std::move(program)) {
-  for (std::uint32_t o : prog_.outputs) {
-    const Domain& d = net_.domain(VarId(o));
+  for (VarId o : net_.outputs()) {
+    const Domain& d = net_.domain(o);
     std::uint8_t mask = 0;
     for (Value c = 0; c < d.size(); ++c) {
       const std::string name = d.format(c);
@@ -198,6 +209,7 @@ ParallelEngine::ParallelEngine(const Network& net, ParallelProgram program)
     }
     one_mask_.push_back(mask);
   }
+  codes_.resize(one_mask_.size());
 }
 
 bool ParallelEngine::load(const Stimulus* stim, std::uint64_t tacts, const ParallelOptions& options,
@@ -248,8 +260,7 @@ bool ParallelEngine::load(const Stimulus* stim, std::uint64_t tacts, const Paral
     }
   }
   reg_init_.clear();
-  for (std::uint32_t r : prog_.registers) {
-    const VarId reg(r);
+  for (VarId reg : net_.registers()) {
     reg_init_.push_back(
         options_.zero_registers && !net_.initial_given(reg) ? 0 : net_.initial_value(reg));
   }
@@ -280,9 +291,7 @@ bool ParallelEngine::run_words(const ParallelOutputSink* sink, Diagnostics& diag
   std::vector<std::uint64_t> n0(nr * L), n1(nr * L);
   const std::size_t chunks = (no + 63) / 64;
   std::vector<std::uint64_t> rows(chunks * L * 64);
-  std::vector<Value> codes(no);
   checksums_.assign(consecutive_ ? 1 : patterns_, kChecksumInit);
-  std::uint64_t a[64];
   std::uint64_t mask[L];
 
   for (std::uint64_t f = 0; f < frames_; ++f) {
@@ -315,7 +324,10 @@ bool ParallelEngine::run_words(const ParallelOutputSink* sink, Diagnostics& diag
     }
     // 2. Settle: one sweep in topological order, or sweeps of the cut's ranks to a fixed point.
     if (!p.cyclic) {
-      sweep<L, false>(p, s0.data(), s1.data(), mask);
+      if (four)
+        sweep<L, false>(p, s0.data(), s1.data(), mask);
+      else
+        parallel_detail::sweep_runs<L>(p, s0.data());
       ++sweeps_;
     } else {
       std::uint32_t k = 0;
@@ -336,8 +348,10 @@ bool ParallelEngine::run_words(const ParallelOutputSink* sink, Diagnostics& diag
     if (fast_checksum_ && no != 0) {
       for (std::size_t c = 0; c < chunks; ++c)
         for (int w = 0; w < L; ++w) {
-          std::fill(a, a + 64, 0);
-          for (std::size_t j = 0; j < 64 && c * 64 + j < no; ++j) {
+          std::uint64_t* a = rows.data() + (c * L + static_cast<std::size_t>(w)) * 64;
+          const std::size_t n = std::min<std::size_t>(64, no - c * 64);
+          std::fill(a, a + 64 - n, 0);
+          for (std::size_t j = 0; j < n; ++j) {
             const std::size_t o = std::size_t{p.outputs[c * 64 + j]} * L + w;
             const std::uint8_t m = one_mask_[c * 64 + j];
             const std::uint64_t x0 = s0[o], x1 = four ? s1[o] : 0;
@@ -349,7 +363,6 @@ bool ParallelEngine::run_words(const ParallelOutputSink* sink, Diagnostics& diag
             a[63 - j] = bit;  // output j is the chunk's bit 63 - j (first character = MSB)
           }
           transpose64(a);
-          std::copy(a, a + 64, rows.data() + (c * L + static_cast<std::size_t>(w)) * 64);
         }
       for (std::size_t q = 0; q < valid; ++q) {
         std::uint64_t& h = checksums_[consecutive_ ? 0 : base + q];
@@ -362,12 +375,12 @@ bool ParallelEngine::run_words(const ParallelOutputSink* sink, Diagnostics& diag
         const std::size_t w = q / 64, b = q % 64;
         for (std::size_t j = 0; j < no; ++j) {
           const std::size_t o = std::size_t{p.outputs[j]} * L + w;
-          codes[j] = ((s0[o] >> b) & 1) | (four ? ((s1[o] >> b) & 1) << 1 : 0);
+          codes_[j] = ((s0[o] >> b) & 1) | (four ? ((s1[o] >> b) & 1) << 1 : 0);
         }
         if (consecutive_)
-          (*sink)(0, base + q, codes);
+          (*sink)(0, base + q, codes_);
         else
-          (*sink)(base + q, tact, codes);
+          (*sink)(base + q, tact, codes_);
       }
     }
     // 4. Clock: every register takes its next-state value, all at once.

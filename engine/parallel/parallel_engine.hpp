@@ -77,6 +77,7 @@ class ParallelEngine {
   std::vector<std::uint64_t> in0_, in1_;  // frames x inputs x L, planes 0 and 1
   std::vector<std::uint8_t> one_mask_;    // by output: bit c set when code c prints as "1"
   std::vector<Value> reg_init_;           // by register
+  std::vector<Value> codes_;              // by output: what the sink is given
   std::vector<std::uint64_t> checksums_;
   std::uint64_t sweeps_ = 0;
 };

@@ -8,6 +8,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <tuple>
+
 #include "engine/structure/structure.hpp"
 
 namespace mvl {
@@ -98,6 +101,53 @@ WordInstr instr(const Network& net, VarId v, std::uint32_t out, std::vector<std:
   return in;
 }
 
+// An acyclic program (comb in a topological order, VarId indices) by levels, each level grouped
+// by operation and arity, renumbered into slots in evaluation order, and cut into runs.
+void lay_out(ParallelProgram& p) {
+  const std::vector<std::uint32_t>& args = p.args;
+  auto arity = [](const WordInstr& in) { return in.arg_end - in.arg_begin; };
+  std::vector<std::uint32_t> level(p.var_count, 0);
+  for (const WordInstr& in : p.comb)
+    for (std::uint32_t i = in.arg_begin; i < in.arg_end; ++i)
+      level[in.out] = std::max(level[in.out], level[args[i]] + 1);
+  std::vector<WordInstr> order = p.comb;
+  std::stable_sort(order.begin(), order.end(), [&](const WordInstr& a, const WordInstr& b) {
+    return std::tuple(level[a.out], a.op, arity(a)) < std::tuple(level[b.out], b.op, arity(b));
+  });
+  constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  std::vector<std::uint32_t> slot(p.var_count, kNone);
+  std::uint32_t next_slot = 0;
+  auto place = [&](std::uint32_t v) {
+    if (slot[v] == kNone) slot[v] = next_slot++;
+  };
+  for (std::uint32_t v : p.inputs) place(v);
+  for (std::uint32_t v : p.registers) place(v);
+  for (const WordInstr& in : order) place(in.out);
+  for (std::uint32_t v = 0; v < p.var_count; ++v) place(v);
+
+  std::vector<std::uint32_t> new_args;
+  new_args.reserve(args.size());
+  auto remap = [&](const WordInstr& in, std::uint32_t out) {
+    WordInstr r{in.op, out, static_cast<std::uint32_t>(new_args.size()), 0};
+    for (std::uint32_t i = in.arg_begin; i < in.arg_end; ++i) new_args.push_back(slot[args[i]]);
+    r.arg_end = static_cast<std::uint32_t>(new_args.size());
+    return r;
+  };
+  p.comb.clear();
+  for (const WordInstr& in : order) {
+    const WordInstr r = remap(in, slot[in.out]);
+    if (p.runs.empty() || p.runs.back().op != r.op || p.runs.back().arity != arity(r))
+      p.runs.push_back({r.op, arity(r), 0, r.out, r.arg_begin});
+    ++p.runs.back().count;
+    p.comb.push_back(r);
+  }
+  for (WordInstr& in : p.next) in = remap(in, in.out);
+  p.args = std::move(new_args);
+  for (auto* list : {&p.inputs, &p.registers, &p.outputs})
+    for (std::uint32_t& v : *list) v = slot[v];
+  p.slot = std::move(slot);
+}
+
 }  // namespace
 
 std::optional<std::string> parallel_unsupported(const Network& net) {
@@ -131,6 +181,12 @@ std::optional<ParallelProgram> compile_parallel(const Network& net, Diagnostics&
   }
   for (VarId v : net.inputs()) p.inputs.push_back(v.index());
   for (VarId v : net.outputs()) p.outputs.push_back(v.index());
+  if (p.cyclic) {
+    p.slot.resize(p.var_count);
+    for (std::uint32_t v = 0; v < p.var_count; ++v) p.slot[v] = v;
+  } else {
+    lay_out(p);
+  }
   return p;
 }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -90,10 +91,10 @@ Stimulus random_stimulus(const Network& net, std::size_t tacts, std::mt19937_64&
 const char* const kGates[] = {"and", "or", "nand", "nor", "xor", "xnor", "not", "buf"};
 
 // A random gate network in the native format: `inputs` inputs, `nodes` gates reading earlier
-// variables (acyclic), `regs` registers (buf of a random gate, read by later gates), 1..6
-// outputs. `domain` is bit or verilog4.
+// variables (acyclic) with 1..max_arity arguments (not, buf: 1), `regs` registers (buf of a
+// random gate, read by later gates), 1..6 outputs. `domain` is bit or verilog4.
 std::string random_text(std::mt19937_64& rng, int inputs, int nodes, int regs,
-                        const std::string& domain) {
+                        const std::string& domain, int max_arity = 4) {
   std::string text;
   std::vector<std::string> vars;
   for (int i = 0; i < inputs; ++i) {
@@ -103,7 +104,8 @@ std::string random_text(std::mt19937_64& rng, int inputs, int nodes, int regs,
   for (int r = 0; r < regs; ++r) vars.push_back("q" + std::to_string(r));
   for (int n = 0; n < nodes; ++n) {
     const std::string kind = kGates[rng() % 8];
-    const int arity = (kind == "not" || kind == "buf") ? 1 : 1 + static_cast<int>(rng() % 4);
+    const int arity =
+        (kind == "not" || kind == "buf") ? 1 : 1 + static_cast<int>(rng() % max_arity);
     std::string args;
     for (int a = 0; a < arity; ++a) args += (a ? ", " : "") + vars[rng() % vars.size()];
     text += "node x" + std::to_string(n) + " : " + domain + " = " + kind + "(" + args + ")\n";
@@ -163,6 +165,92 @@ TEST(ParallelEngine, RandomFourStateNetworksWithXAndZ) {
     EXPECT_EQ(got.checksums.at(0), sum.value()) << text;
   }
   EXPECT_GT(with_x, 100);  // the unknowns really reach the outputs
+}
+
+TEST(ParallelProgram, AcyclicNetworksAreLaidOutByLevelsInRunsOfOneOperationAndArity) {
+  // Levels: x y z 1, u v 2. Level 1 is grouped and(x z), or(y); level 2 and(v), nand(u).
+  const Network net = test::parse_or_fail(
+      "input a\ninput b\ninput c\nnode x = and(a, b)\nnode y = or(b, c)\nnode z = and(b, c)\n"
+      "node u = nand(x, y)\nnode v = and(z, a)\noutput u, v\n");
+  Diagnostics diags;
+  const auto p = compile_parallel(net, diags);
+  ASSERT_TRUE(p) << diags.to_string();
+  EXPECT_FALSE(p->cyclic);
+  // VarIds a b c x y z u v (declaration order) -> slots a b c, then x z y v u.
+  EXPECT_EQ(p->slot, (std::vector<std::uint32_t>{0, 1, 2, 3, 5, 4, 7, 6}));
+  EXPECT_EQ(p->inputs, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(p->outputs, (std::vector<std::uint32_t>{7, 6}));
+  EXPECT_EQ(p->args, (std::vector<std::uint32_t>{0, 1, 1, 2, 1, 2, 4, 0, 3, 5}));
+  ASSERT_EQ(p->runs.size(), 4u);
+  const WordOp ops[] = {WordOp::and_, WordOp::or_, WordOp::and_, WordOp::nand};
+  const std::uint32_t counts[] = {2, 1, 1, 1}, outs[] = {3, 5, 6, 7}, begins[] = {0, 4, 6, 8};
+  for (std::size_t r = 0; r < 4; ++r) {
+    EXPECT_EQ(p->runs[r].op, ops[r]) << r;
+    EXPECT_EQ(p->runs[r].arity, 2u) << r;
+    EXPECT_EQ(p->runs[r].count, counts[r]) << r;
+    EXPECT_EQ(p->runs[r].out, outs[r]) << r;
+    EXPECT_EQ(p->runs[r].arg_begin, begins[r]) << r;
+  }
+}
+
+TEST(ParallelProgram, RunsCoverTheNodesInAnEvaluationOrderOfSlots) {
+  std::mt19937_64 rng(4);
+  for (int round = 0; round < 30; ++round) {
+    const std::string text =
+        random_text(rng, 1 + rng() % 8, 1 + rng() % 200, rng() % 4, "bit", 1 + rng() % 9);
+    const Network net = test::parse_or_fail(text);
+    Diagnostics diags;
+    const auto p = compile_parallel(net, diags);
+    ASSERT_TRUE(p) << diags.to_string();
+    std::vector<std::uint32_t> sorted = p->slot;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::uint32_t v = 0; v < p->var_count; ++v) ASSERT_EQ(sorted[v], v) << text;
+    const std::uint32_t sources =
+        static_cast<std::uint32_t>(p->inputs.size() + p->registers.size());
+    for (std::uint32_t i = 0; i < p->inputs.size(); ++i) EXPECT_EQ(p->inputs[i], i);
+    for (std::uint32_t r = 0; r < p->registers.size(); ++r)
+      EXPECT_EQ(p->registers[r], p->inputs.size() + r);
+    std::size_t i = 0;
+    for (std::size_t r = 0; r < p->runs.size(); ++r) {
+      const WordRun& run = p->runs[r];
+      if (r > 0) {
+        EXPECT_TRUE(run.op != p->runs[r - 1].op || run.arity != p->runs[r - 1].arity);
+      }
+      for (std::uint32_t k = 0; k < run.count; ++k, ++i) {
+        const WordInstr& in = p->comb.at(i);
+        EXPECT_EQ(in.op, run.op);
+        EXPECT_EQ(in.out, sources + i);
+        EXPECT_EQ(in.out, run.out + k);
+        EXPECT_EQ(in.arg_begin, run.arg_begin + k * run.arity);
+        EXPECT_EQ(in.arg_end - in.arg_begin, run.arity);
+        for (std::uint32_t a = in.arg_begin; a < in.arg_end; ++a)
+          EXPECT_LT(p->args[a], in.out) << text;  // computed before it is read
+      }
+    }
+    EXPECT_EQ(i, p->comb.size()) << text;
+  }
+}
+
+TEST(ParallelEngine, BinaryRunsEqualTheFourStateProgramOnBinaryVectors) {
+  // The same random networks (gates of up to 9 arguments, several frames of 256 patterns) in
+  // the bit domain (binary runs) and in verilog4 (the dual-rail program) on 0/1 stimuli: the same
+  // outputs vector by vector, equal to the scalar engine's, and the same checksum.
+  for (int round = 0; round < 12; ++round) {
+    std::mt19937_64 rng(100 + round);
+    const int inputs = 1 + static_cast<int>(rng() % 12), nodes = 1 + static_cast<int>(rng() % 300);
+    std::mt19937_64 rng_bit = rng, rng_four = rng;
+    const Network bit = test::parse_or_fail(random_text(rng_bit, inputs, nodes, 0, "bit", 9));
+    const std::string text = random_text(rng_four, inputs, nodes, 0, "verilog4", 9);
+    const Network four = test::parse_or_fail(text);
+    const std::size_t tacts = 1 + rng() % 1200;
+    const Stimulus stim = random_stimulus(bit, tacts, rng);  // codes 0 and 1
+    const auto got_bit = parallel_run(bit, stim, tacts, 1);
+    const auto got_four = parallel_run(four, stim, tacts, 1);
+    ASSERT_TRUE(got_bit.consecutive);
+    ASSERT_EQ(got_bit.per_stream.at(0), got_four.per_stream.at(0)) << text;
+    ASSERT_EQ(got_bit.per_stream.at(0), scalar_run(bit, stim, 0, tacts)) << text;
+    EXPECT_EQ(got_bit.checksums.at(0), got_four.checksums.at(0)) << text;
+  }
 }
 
 TEST(ParallelEngine, RegistersRunAsIndependentStreams) {
