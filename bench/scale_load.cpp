@@ -1,10 +1,17 @@
-// Scale benchmark (issue 6, item 4), one netlist per run: load time of a .bench file (read,
-// parse, build the Network), the memory the Network holds per gate (resident set after loading,
-// the file text freed, minus before; nets counted in, since every net is a variable), and the
-// vectors per second of the scalar engine (event trace) and of the parallel engine on random
-// vectors. Prints one JSON object; bench/bench_scale.py runs it over generated netlists.
+// Scale benchmark (issue 6, item 4), one netlist per run: load time of a .bench file (parse and
+// build the Network, wall clock and CPU time of the process, which a shared machine does not
+// inflate; reading the file is read_s), the memory the Network holds per gate (resident set after
+// loading, the file text freed, minus before; nets counted in, since every net is a variable),
+// and the vectors per second of the scalar engine (event trace) and of the parallel engine on
+// random vectors. The resident set is taken twice: as it is (bytes_per_gate), and after
+// malloc_trim hands the builder's freed temporaries back to the system (network_bytes_per_gate:
+// what the Network itself holds; glibc keeps freed heap pages resident). Prints one JSON object;
+// bench/bench_scale.py runs it over generated netlists.
 //   usage: scale_load FILE.bench [--vectors N] [--scalar-vectors N]
 #include <fmt/format.h>
+
+#include <malloc.h>
+#include <time.h>
 
 #include <chrono>
 #include <cstdio>
@@ -36,6 +43,12 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+double cpu_now() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -61,14 +74,17 @@ int main(int argc, char** argv) {
   }
   const double t_read = now() - t0;
   t0 = now();
+  const double c0 = cpu_now();
   auto net = mvl::parse_netlist(text, path, "bench", diags);
-  const double t_parse = now() - t0;
+  const double t_parse = now() - t0, t_parse_cpu = cpu_now() - c0;
   if (!net) {
     std::fprintf(stderr, "%s", diags.to_string().c_str());
     return 1;
   }
   std::string().swap(text);
   const long rss1 = status_kb("VmRSS:"), hwm = status_kb("VmHWM:");
+  malloc_trim(0);
+  const long rss_trimmed = status_kb("VmRSS:");
   std::size_t gates = net->nodes().size(), flops = net->registers().size();
 
   // Random 0/1 vectors.
@@ -110,12 +126,14 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "{\"file\": \"%s\", \"gates\": %zu, \"flops\": %zu, \"vars\": %zu, \"read_s\": %.6f, "
-      "\"load_s\": %.6f, \"gates_per_s\": %.4g, \"rss_before_kb\": %ld, \"rss_after_kb\": %ld, "
-      "\"peak_kb\": %ld, \"bytes_per_gate\": %.1f, \"parallel_program_bytes\": %zu, "
+      "\"load_s\": %.6f, \"gates_per_s\": %.4g, \"load_cpu_s\": %.6f, \"gates_per_cpu_s\": %.4g, "
+      "\"rss_before_kb\": %ld, \"rss_after_kb\": %ld, \"peak_kb\": %ld, \"bytes_per_gate\": %.1f, "
+      "\"network_bytes_per_gate\": %.1f, \"parallel_program_bytes\": %zu, "
       "\"scalar_vec_per_s\": %.4g, \"parallel_vec_per_s\": %.4g}\n",
       path.c_str(), gates, flops, net->var_count(), t_read, t_parse,
-      static_cast<double>(gates) / t_parse, rss0, rss1, hwm,
-      1024.0 * static_cast<double>(rss1 - rss0) / static_cast<double>(gates), program_bytes,
+      static_cast<double>(gates) / t_parse, t_parse_cpu, static_cast<double>(gates) / t_parse_cpu,
+      rss0, rss1, hwm, 1024.0 * static_cast<double>(rss1 - rss0) / static_cast<double>(gates),
+      1024.0 * static_cast<double>(rss_trimmed - rss0) / static_cast<double>(gates), program_bytes,
       scalar_vps, parallel_vps);
   return 0;
 }

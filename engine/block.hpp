@@ -44,6 +44,10 @@ class Block {
   }
   // The Boolean function this block computes, when it is one (op none otherwise).
   virtual BoolForm bool_form() const { return {}; }
+  // The block depends on nothing but its kind, parameters and argument and output domains (not on
+  // table rows, files or the node), so the builder gives one object to every node with the same:
+  // a million gates of a few kinds hold a few blocks.
+  virtual bool shareable() const { return false; }
 
   // Memory: internal state R_i beyond one value (a RAM's words), spec "The simulation
   // algorithm". Only the next-state equation of a register may have memory (the builder checks

@@ -5,20 +5,22 @@
 // and take the value of their own next-state equation at the tact boundary; within a tact they
 // are fixed like inputs, so the equations of system (2) are those of the nodes alone. Arguments
 // and fanouts are compressed arrays (CSR) indexed by VarId. Built once by NetworkBuilder,
-// immutable afterwards.
+// immutable afterwards. A gate costs about 90 bytes, its net included: a flat name index, a line
+// and column per variable (the file per run of variables), a block kind id, and one block object
+// for all the nodes whose blocks would be equal (Block::shareable).
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "engine/block.hpp"
 #include "engine/diagnostic.hpp"
 #include "engine/domain.hpp"
 #include "engine/ids.hpp"
+#include "engine/name_index.hpp"
 #include "engine/value.hpp"
 
 namespace mvl {
@@ -45,11 +47,12 @@ class Network {
   bool is_register(VarId v) const { return kind(v) == VarKind::state; }
   // The value a register holds before the first tact, and whether the netlist gave it (else it
   // is the domain's unknown value, or its first value when it has none).
-  Value initial_value(VarId reg) const { return initial_[reg.index()]; }
-  bool initial_given(VarId reg) const { return initial_given_[reg.index()] != 0; }
+  // (0 and false for a variable that is not a register)
+  Value initial_value(VarId reg) const;
+  bool initial_given(VarId reg) const;
   const std::string& name(VarId v) const { return names_[v.index()]; }
   std::optional<VarId> find(std::string_view name) const;
-  const SourceLoc& loc(VarId v) const { return locs_[v.index()]; }
+  SourceLoc loc(VarId v) const;
 
   // Domains -----------------------------------------------------------------------------------
   std::size_t domain_count() const { return domains_.size(); }
@@ -59,7 +62,9 @@ class Network {
 
   // Equations (nodes; for a register, its next-state equation) --------------------------------
   const Block& block(VarId node) const { return *blocks_[node.index()]; }
-  const std::string& block_kind(VarId node) const { return block_kinds_[node.index()]; }
+  const std::string& block_kind(VarId node) const {
+    return block_kind_names_[block_kinds_[node.index()]];
+  }
   std::span<const VarId> args(VarId node) const {
     return {arg_ids_.data() + arg_begin_[node.index()],
             arg_ids_.data() + arg_begin_[node.index() + 1]};
@@ -96,20 +101,35 @@ class Network {
  private:
   friend class NetworkBuilder;
 
+  struct LineColumn {
+    std::uint32_t line = 0, column = 0;
+  };
+  // Variables first..(the next run's first) are in files_[file].
+  struct FileRun {
+    std::uint32_t first = 0, file = 0;
+  };
+  // The position of a register in registers_ (sorted by VarId), registers_.size() for another
+  // variable.
+  std::size_t register_ordinal(VarId reg) const;
+
   std::vector<std::string> names_;
-  std::vector<SourceLoc> locs_;
+  NameIndex by_name_;  // VarId indices by names_
+  std::vector<LineColumn> locs_;
+  std::vector<std::string> files_;
+  std::vector<FileRun> file_runs_;
   std::vector<DomainId> var_domain_;
   std::vector<VarKind> kinds_;
-  std::vector<Value> initial_;               // by VarId; registers only
-  std::vector<std::uint8_t> initial_given_;  // by VarId; registers only
+  std::vector<Value> initial_;               // by register ordinal
+  std::vector<std::uint8_t> initial_given_;  // by register ordinal
   std::vector<VarId> inputs_, nodes_, registers_, outputs_;
-  std::unordered_map<std::string, VarId> by_name_;
 
   std::vector<std::shared_ptr<const Domain>> domains_;
 
-  std::vector<std::unique_ptr<Block>> blocks_;  // by VarId; null for inputs
-  std::vector<std::string> block_kinds_;        // by VarId; empty for inputs
-  std::vector<std::uint32_t> arg_begin_;        // var_count()+1 entries
+  std::vector<const Block*> blocks_;                // by VarId; null for inputs
+  std::vector<std::unique_ptr<Block>> own_blocks_;  // each block once, shared ones too
+  std::vector<std::uint16_t> block_kinds_;          // by VarId, into block_kind_names_
+  std::vector<std::string> block_kind_names_;       // [0] is "", the kind of inputs
+  std::vector<std::uint32_t> arg_begin_;            // var_count()+1 entries
   std::vector<VarId> arg_ids_;
   std::vector<std::uint32_t> fanout_begin_;  // var_count()+1 entries
   std::vector<VarId> fanout_ids_;

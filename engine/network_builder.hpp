@@ -3,8 +3,13 @@
 // outputs, in any order (an equation may name a node defined later: feedback). build() resolves
 // names, checks arity and domains through the block library, and reports every problem it finds
 // with its location; readers answer questions, this builds the network (nextpnr's frontends).
+// What it keeps until build() is flat too (names, locations as file ids, argument names in one
+// buffer), and the per-variable arrays become the network's, so that a million gates load in
+// about a second.
+#include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,6 +19,7 @@
 #include "engine/domain.hpp"
 #include "engine/domain_library.hpp"
 #include "engine/ids.hpp"
+#include "engine/name_index.hpp"
 #include "engine/network.hpp"
 
 namespace mvl {
@@ -58,30 +64,98 @@ class NetworkBuilder {
                     std::optional<BlockParam> init, SourceLoc loc);
   void add_output(std::string name, SourceLoc loc);
 
-  // Checks everything and builds; std::nullopt when any error was added to diags.
+  // The fast path of a reader of many plain gates (.bench): add_node (or, with `init`,
+  // add_register) of the equation kind(args), without an EquationSpec; every position is in
+  // `file`.
+  struct GatePos {
+    std::uint32_t line = 0, column = 0;
+  };
+  struct GateArg {
+    std::string_view name;
+    GatePos at;
+  };
+  void add_gate(std::string_view name, DomainId domain, std::string_view kind,
+                std::span<const GateArg> args, const std::string& file, GatePos at, GatePos kind_at,
+                std::optional<BlockParam> init = std::nullopt);
+
+  // Room for this many variables, arguments and bytes of argument names, when a reader can tell
+  // (a count of lines, the size of the text).
+  void reserve(std::size_t vars, std::size_t args, std::size_t arg_chars);
+
+  // Checks everything and builds; std::nullopt when any error was added to diags. Once: the
+  // builder gives its names to the network.
   std::optional<Network> build(Diagnostics& diags);
 
  private:
-  struct PendingVar {
+  // Locations are a file id (into files_), line and column: a reader's SourceLoc names the same
+  // file a million times.
+  struct Where {
+    std::uint32_t file = 0, line = 0, column = 0;
+  };
+  // An argument's name is arg_chars_[begin, begin + size).
+  struct PendingArg {
+    std::uint32_t begin = 0, size = 0;
+    Where at;
+  };
+  struct PendingOutput {
     std::string name;
-    DomainId domain;
-    SourceLoc loc;
-    VarKind kind = VarKind::node;
-    EquationSpec equation;
+    Where at;
+  };
+  // What few equations have: parameters, table rows, a register's initial value.
+  struct PendingExtra {
+    std::vector<BlockParam> params;
+    std::vector<TableRow> rows;
     std::optional<BlockParam> init;
   };
+  static constexpr std::uint32_t kNoExtra = UINT32_MAX;
+  struct PendingEquation {
+    std::uint32_t kind = 0;                    // into kind_names_, as written
+    Where at;                                  // of the block name
+    std::uint32_t arg_begin = 0, arg_end = 0;  // into args_
+    std::uint32_t extra = kNoExtra;            // into extras_
+  };
   std::optional<DomainId> find_declared_domain(std::string_view name) const;
+  void add_var(std::string name, DomainId domain, VarKind kind, EquationSpec equation,
+               std::optional<BlockParam> init, const SourceLoc& loc);
+  // Appends a variable's name, kind, domain and location (the per-variable arrays the network
+  // takes over).
+  void push_var(std::string name, DomainId domain, VarKind kind, const Where& at);
+  void push_arg(std::string_view name, const Where& at);
+  std::string_view arg_name(const PendingArg& a) const {
+    return std::string_view(arg_chars_).substr(a.begin, a.size);
+  }
+  std::uint32_t file_id(const std::string& file);
+  Where where(const SourceLoc& loc) { return Where{file_id(loc.file), loc.line, loc.column}; }
+  Where var_at(std::size_t var) const;
+  SourceLoc source_loc(const Where& at) const { return {files_[at.file], at.line, at.column}; }
+  std::uint32_t kind_id(std::string_view kind);
   // Gives each driver of a node defined several times (in one domain with a resolution) a
   // variable NAME#k of its own, and the node the resolution of them.
   void split_drivers();
-  Value initial_value(const PendingVar& v, Diagnostics& diags) const;
+  // Step 1 of build(): indexes the names, reporting each duplicate when `report` is given; true
+  // when they are unique. node_twice: some node is defined more than once.
+  bool index_names(NameIndex& index, Diagnostics* report, bool& node_twice) const;
+  Value initial_value(std::size_t var, Diagnostics& diags) const;
+  // The variable every argument names (NameIndex::kNone when none), in order of args_.
+  std::vector<std::uint32_t> resolve_args(const NameIndex& index) const;
 
   const BlockLibrary& library_;
   const DomainLibrary& domain_library_;
   std::vector<std::shared_ptr<const Domain>> domains_;
   std::vector<SourceLoc> domain_locs_;
-  std::vector<PendingVar> vars_;
-  std::vector<ArgRef> outputs_;
+  // By variable, moved into the network by build().
+  std::vector<std::string> names_;
+  std::vector<Network::LineColumn> locs_;
+  std::vector<Network::FileRun> file_runs_;
+  std::vector<DomainId> domain_;
+  std::vector<VarKind> kinds_;
+  std::vector<PendingEquation> equations_;  // by variable; empty for inputs
+  std::vector<PendingArg> args_;
+  std::string arg_chars_;
+  std::vector<PendingExtra> extras_;
+  std::vector<std::string> files_;
+  std::vector<std::string> kind_names_;
+  std::vector<PendingOutput> outputs_;
 };
 
 }  // namespace mvl

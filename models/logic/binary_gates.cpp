@@ -68,6 +68,7 @@ class BinaryGate final : public Block {
     return 0;
   }
   BoolForm bool_form() const override { return {bool_op(op_), BoolEncoding::binary}; }
+  bool shareable() const override { return true; }
 
  private:
   static Value all(std::span<const Value> a) {
@@ -108,6 +109,7 @@ class FoldGate final : public Block {
     return acc;
   }
   BoolForm bool_form() const override { return form_; }
+  bool shareable() const override { return true; }
 
  private:
   BoolForm form_;

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 
 #include "engine/network_builder.hpp"
@@ -47,7 +48,11 @@ constexpr GateKind kGates[] = {{"and", "and"}, {"nand", "nand"}, {"or", "or"},
 class BenchParser {
  public:
   BenchParser(std::string_view text, const std::string& file, Diagnostics& diags)
-      : lex_(text, file, kRules), diags_(diags), errors_before_(diags.error_count()) {}
+      : lex_(text, file, kRules), diags_(diags), errors_before_(diags.error_count()) {
+    // One variable a line at most; gates of ISCAS and generated netlists have a few arguments.
+    const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+    builder_.reserve(lines, 3 * lines, text.size());
+  }
 
   bool parse() {
     while (!lex_.peek().is(TokenKind::end)) {
@@ -100,7 +105,7 @@ class BenchParser {
     return true;
   }
 
-  // name = GATE ( a, ... )
+  // name = GATE ( a, ... ), given to the builder's fast path: no string or vector per gate.
   bool gate(const Token& out) {
     lex_.next();  // '='
     if (!lex_.peek().is(TokenKind::word)) return syntax_error("a gate name after '='");
@@ -108,21 +113,20 @@ class BenchParser {
     // DFF(d): a register on the one implicit clock, next state d, initial value 0 (the peers'
     // convention, ../shared/peers/README.md).
     const bool dff = iequal(gate.text, "dff");
-    EquationSpec eq;
-    eq.kind = std::string(gate.text);  // an unknown gate is the builder's E005, at this location
+    std::string_view kind = gate.text;  // an unknown gate is the builder's E005, at this location
     for (const GateKind& g : kGates)
-      if (iequal(gate.text, g.keyword)) eq.kind = g.kind;
-    if (dff) eq.kind = "buf";
-    eq.loc = lex_.loc(gate);
+      if (iequal(gate.text, g.keyword)) kind = g.kind;
+    if (dff) kind = "buf";
     if (!lex_.peek().is_punct('(')) return syntax_error("'(' after the gate name");
     lex_.next();
+    args_.clear();
     if (lex_.peek().is_punct(')')) {
       lex_.next();
     } else {
       for (;;) {
         if (!lex_.peek().is(TokenKind::word)) return syntax_error("a net name");
         const Token a = lex_.next();
-        eq.args.push_back(ArgRef{std::string(a.text), lex_.loc(a)});
+        args_.push_back({a.text, pos(a)});
         if (lex_.peek().is_punct(')')) break;
         if (!lex_.peek().is_punct(',')) return syntax_error("',' or ')' after a net name");
         lex_.next();
@@ -131,19 +135,18 @@ class BenchParser {
     }
     if (!end_of_line()) return false;
     // Checked here, not by the builder, so that the message names DFF rather than its buf.
-    if (dff && eq.args.size() != 1) {
-      diags_.error(
-          codes::kArity, eq.loc,
-          fmt::format("'DFF' takes 1 argument, '{}' gives it {}", out.text, eq.args.size()));
+    if (dff && args_.size() != 1) {
+      diags_.error(codes::kArity, lex_.loc(gate),
+                   fmt::format("'DFF' takes 1 argument, '{}' gives it {}", out.text, args_.size()));
       return true;  // the line is read to its end
     }
-    if (dff)
-      builder_.add_register(std::string(out.text), builder_.bit_domain(), std::move(eq),
-                            BlockParam{"0", {}}, lex_.loc(out));
-    else
-      builder_.add_node(std::string(out.text), builder_.bit_domain(), std::move(eq), lex_.loc(out));
+    builder_.add_gate(out.text, builder_.bit_domain(), kind, args_, lex_.file(), pos(out),
+                      pos(gate),
+                      dff ? std::optional<BlockParam>(BlockParam{"0", {}}) : std::nullopt);
     return true;
   }
+
+  static NetworkBuilder::GatePos pos(const Token& t) { return {t.line, t.column}; }
 
   bool end_of_line() {
     if (lex_.peek().is(TokenKind::end)) return true;
@@ -164,6 +167,7 @@ class BenchParser {
   Diagnostics& diags_;
   NetworkBuilder builder_;
   std::size_t errors_before_;
+  std::vector<NetworkBuilder::GateArg> args_;  // of the current gate
 };
 
 }  // namespace
