@@ -20,7 +20,7 @@ std::string sine_plot(const control::ContinuousSystem& sys, const control::SineR
                       double x) {
   const auto w = sys.response(r.wc);
   auto analog = [&](double t) { return std::abs(w) * std::sin(r.wc * t + std::arg(w)); };
-  control::Chart full{"Response to f = sin(w_c t): digital model (engine) and analog steady state",
+  control::Chart head{"Response to f = sin(w_c t), the first ten periods",
                       "t (s)",
                       "y",
                       false,
@@ -28,17 +28,28 @@ std::string sine_plot(const control::ContinuousSystem& sys, const control::SineR
                       std::nullopt,
                       std::nullopt,
                       {}};
-  control::PlotSeries dig{"digital y[n]", r.t, r.y}, ana{"analog |W| sin(w_c t + arg W)", {}, {}};
+  control::PlotSeries dig{"digital y[n]", r.t, r.y}, ana{"analog, steady state", {}, {}};
   for (double t : r.t) ana.x.push_back(t), ana.y.push_back(analog(t));
-  full.series = {ana, dig};
-  control::Chart tail = full;
+  control::Chart tail = head;
   tail.title = "The last three periods";
-  const auto keep = std::min(r.t.size(), static_cast<std::size_t>(std::ceil(3 * x)) + 1);
-  for (auto& s : tail.series) {
-    s.x.erase(s.x.begin(), s.x.end() - static_cast<std::ptrdiff_t>(keep));
-    s.y.erase(s.y.begin(), s.y.end() - static_cast<std::ptrdiff_t>(keep));
-  }
-  return control::render_svg({full, tail});
+  // Points [from, to) of both series.
+  auto window = [&](control::Chart& c, std::size_t from, std::size_t to) {
+    for (const auto* s : {&ana, &dig}) {
+      control::PlotSeries part{s->name, {}, {}};
+      part.x.assign(s->x.begin() + static_cast<std::ptrdiff_t>(from),
+                    s->x.begin() + static_cast<std::ptrdiff_t>(to));
+      part.y.assign(s->y.begin() + static_cast<std::ptrdiff_t>(from),
+                    s->y.begin() + static_cast<std::ptrdiff_t>(to));
+      c.series.push_back(std::move(part));
+    }
+  };
+  const std::size_t n = r.t.size();
+  const auto periods = [&](double k) {
+    return std::min(n, static_cast<std::size_t>(std::ceil(k * x)) + 1);
+  };
+  window(head, 0, periods(10));
+  window(tail, n - periods(3), n);
+  return control::render_svg({head, tail});
 }
 
 class Sine final : public AdequacySub {

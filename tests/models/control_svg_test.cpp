@@ -48,5 +48,16 @@ TEST(ControlSvg, BreaksAtNonFiniteAndLogNonPositive) {
   for (const char* t : {">1<", ">10<", ">100<"}) EXPECT_NE(svg.find(t), std::string::npos) << t;
 }
 
+TEST(ControlSvg, LogAxisShowsEightDecadesBelowItsTop) {
+  // A value of 1e-300 (a model's zero at Nyquist) must not stretch the axis: ticks 1e-08..1 only.
+  Chart c;
+  c.log_y = true;
+  c.series.push_back({"w", {1, 2, 3}, {1, 1e-3, 1e-300}});
+  const std::string svg = render_svg({c});
+  EXPECT_EQ(count(svg, "text-anchor=\"end\""), 9) << svg;  // y tick labels 1e-08 .. 1
+  EXPECT_NE(svg.find(">1e-08<"), std::string::npos);
+  EXPECT_EQ(svg.find(">1e-09<"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mvl::control

@@ -52,6 +52,8 @@ std::string label(double v) {
   return buf;
 }
 
+constexpr double kMaxDecades = 8;
+
 struct Axis {
   double lo, hi;
   bool log;
@@ -101,6 +103,9 @@ Axis range(const std::vector<PlotSeries>& series, bool x, bool log, std::optiona
   if (lo) a = *lo;
   if (hi) b = *hi;
   if (!std::isfinite(a) || !std::isfinite(b)) a = log ? 1 : 0, b = log ? 10 : 1;
+  // A value near zero on a log axis (a model's zero at Nyquist) would squeeze the rest into a
+  // sliver: the axis shows kMaxDecades below its top, the line leaves the bottom edge.
+  if (log && a < b * std::pow(10.0, -kMaxDecades)) a = b * std::pow(10.0, -kMaxDecades);
   if (b <= a) {
     double pad = log ? a : std::max(std::abs(a) * 0.1, 1e-12);
     a = log ? a / 2 : a - pad;
