@@ -5,7 +5,9 @@
 #include "apps/cli_common.hpp"
 
 #include <CLI/CLI.hpp>
+#include <limits>
 
+#include "engine/structure/structure.hpp"
 #include "netlists/netlist_reader.hpp"
 
 namespace mvl::cli {
@@ -68,6 +70,20 @@ void add_method_option(CLI::App& app, std::string& method) {
                  "Trace: levelized, simple, event, seidel, seidel:x3,x1,..., ranked or "
                  "trace:{x3}{x4,x5}{x6}")
       ->type_name("METHOD")
+      ->capture_default_str();
+}
+
+std::optional<Trace> parse_method(const std::string& method, const Network& net,
+                                  Diagnostics& diags) {
+  std::optional<Structure> structure;
+  if (method.rfind("ranked", 0) == 0) structure = Structure::compute(net);
+  return Trace::parse(method, net, structure ? &*structure : nullptr, diags);
+}
+
+void add_limit_option(CLI::App& app, std::uint32_t& limit, const std::string& help) {
+  app.add_option("--limit", limit, help)
+      ->check(CLI::Range(std::uint32_t{1}, std::numeric_limits<std::uint32_t>::max()))
+      ->type_name("N")
       ->capture_default_str();
 }
 

@@ -2,11 +2,13 @@
 // What every subcommand shares: the FILE/--format/--set/--json options, loading the netlist, and
 // turning --set and --init assignments into a state. Errors go into Diagnostics (E010, E012,
 // E020, E021, E024 and the reader's own); the caller prints them.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/diagnostic.hpp"
+#include "engine/iterate/trace.hpp"
 #include "engine/network.hpp"
 #include "engine/value.hpp"
 
@@ -30,6 +32,11 @@ void add_file_options(CLI::App& app, NetworkOptions& options);
 void add_network_options(CLI::App& app, NetworkOptions& options);
 // --method METHOD: the trace of solve, run and repl (engine/iterate/trace.hpp, Trace::parse).
 void add_method_option(CLI::App& app, std::string& method);
+// The trace --method names, over `net` (the ranked trace computes the structure it needs).
+std::optional<Trace> parse_method(const std::string& method, const Network& net,
+                                  Diagnostics& diags);
+// --limit N: the change limit of an iteration (IterationOptions::change_limit), N >= 1.
+void add_limit_option(CLI::App& app, std::uint32_t& limit, const std::string& help);
 
 // An option taking NAME=VALUE items, repeatable and comma-separated ("--set a=1,b=0 --set c=1").
 // `also_allowed` is a single word accepted besides assignments ("first" for --init), or "".

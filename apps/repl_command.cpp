@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <limits>
 
 #include "apps/cli_common.hpp"
 #include "apps/command.hpp"
@@ -32,11 +31,8 @@ class Repl final : public Command {
     app.add_option("--stimulus", stimulus_, "Load a stimulus file: one line of inputs per tact")
         ->type_name("FILE");
     add_method_option(app, method_);
-    app.add_option("--limit", iteration_.change_limit,
-                   "Changes of one variable within a tact after which it is an oscillation")
-        ->check(CLI::Range(std::uint32_t{1}, std::numeric_limits<std::uint32_t>::max()))
-        ->type_name("N")
-        ->capture_default_str();
+    add_limit_option(app, iteration_.change_limit,
+                     "Changes of one variable within a tact after which it is an oscillation");
   }
 
   int run(Io& io) override {
@@ -45,9 +41,7 @@ class Repl final : public Command {
     auto net = load_network(options_, rep.diags());
     if (!net || rep.diags().has_errors()) return rep.fail();
     // 2. The trace.
-    std::optional<Structure> structure;
-    if (method_.rfind("ranked", 0) == 0) structure = Structure::compute(*net);
-    auto trace = Trace::parse(method_, *net, structure ? &*structure : nullptr, rep.diags());
+    auto trace = parse_method(method_, *net, rep.diags());
     if (!trace || rep.diags().has_errors()) return rep.fail();
     // 3. The session, with the stimulus loaded.
     ReplSession session(*net, std::move(*trace), iteration_, options_.json, io.out, io.err);

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -25,7 +24,6 @@
 #include "engine/simulate/output_sampler.hpp"
 #include "engine/simulate/simulator.hpp"
 #include "engine/simulate/stimulus.hpp"
-#include "engine/structure/structure.hpp"
 #include "engine/waveform/vcd_writer.hpp"
 
 namespace mvl::cli {
@@ -56,11 +54,8 @@ class Run final : public Command {
         ->check(CLI::NonNegativeNumber)
         ->type_name("N");
     add_method_option(app, method_);
-    app.add_option("--limit", iteration_.change_limit,
-                   "Changes of one variable within a tact after which it is an oscillation")
-        ->check(CLI::Range(std::uint32_t{1}, std::numeric_limits<std::uint32_t>::max()))
-        ->type_name("N")
-        ->capture_default_str();
+    add_limit_option(app, iteration_.change_limit,
+                     "Changes of one variable within a tact after which it is an oscillation");
     app.add_option("--on-oscillation", on_oscillation_,
                    "stop (error), x (put the oscillating nodes at X and go on) or continue")
         ->transform(CLI::CheckedTransformer(
@@ -131,9 +126,7 @@ class Run final : public Command {
             run_with_chosen_engine(engine_, settings, *net, stim ? &*stim : nullptr, tacts, rep))
       return *done;
     // 2. The trace.
-    std::optional<Structure> structure;
-    if (method_.rfind("ranked", 0) == 0) structure = Structure::compute(*net);
-    auto trace = Trace::parse(method_, *net, structure ? &*structure : nullptr, rep.diags());
+    auto trace = parse_method(method_, *net, rep.diags());
     if (!trace || rep.diags().has_errors()) return rep.fail();
     // 3. The waveform, opened before anything is simulated: a file that cannot be written is an
     // error now, not after the run.

@@ -4,7 +4,6 @@
 // simulation algorithm", step 4). Oscillation is a result (JSON on stdout) and an error (a message
 // naming the variables still changing on stderr, exit 1).
 #include <CLI/CLI.hpp>
-#include <limits>
 #include <ostream>
 
 #include "apps/cli_common.hpp"
@@ -12,7 +11,6 @@
 #include "apps/output.hpp"
 #include "engine/iterate/iterator.hpp"
 #include "engine/iterate/trace.hpp"
-#include "engine/structure/structure.hpp"
 
 namespace mvl::cli {
 namespace {
@@ -41,11 +39,8 @@ class Solve final : public Command {
                           "Start values of nodes (unlisted nodes start at the first value of "
                           "their domain); 'first' = all at the first value",
                           kFirst);
-    app.add_option("--limit", iteration_.change_limit,
-                   "Changes of one variable after which the run stops with 'oscillation'")
-        ->check(CLI::Range(std::uint32_t{1}, std::numeric_limits<std::uint32_t>::max()))
-        ->type_name("N")
-        ->capture_default_str();
+    add_limit_option(app, iteration_.change_limit,
+                     "Changes of one variable after which the run stops with 'oscillation'");
   }
 
   int run(Io& io) override {
@@ -61,9 +56,7 @@ class Solve final : public Command {
       if (item != kFirst) init.push_back(item);
     if (!apply_init(*net, init, *start, rep.diags())) return rep.fail();
     // 3. The trace; only the ranked trace needs the structure (and its cut).
-    std::optional<Structure> structure;
-    if (method_.rfind("ranked", 0) == 0) structure = Structure::compute(*net);
-    auto trace = Trace::parse(method_, *net, structure ? &*structure : nullptr, rep.diags());
+    auto trace = parse_method(method_, *net, rep.diags());
     if (!trace || rep.diags().has_errors()) return rep.fail();
     std::string method = trace->describe(*net);
     // 4. Iterate.

@@ -12,7 +12,6 @@
 #include "apps/output.hpp"
 #include "engine/analysis/state_graph.hpp"
 #include "engine/iterate/trace.hpp"
-#include "engine/structure/structure.hpp"
 
 namespace mvl::cli {
 namespace {
@@ -46,9 +45,7 @@ class StateGraph final : public Command {
     auto inputs = input_state(*net, options_.sets, rep.diags());
     if (!inputs) return rep.fail();
     // 3. The trace (checked before the long enumeration starts).
-    std::optional<Structure> structure;
-    if (method_.rfind("ranked", 0) == 0) structure = Structure::compute(*net);
-    auto trace = Trace::parse(method_, *net, structure ? &*structure : nullptr, rep.diags());
+    auto trace = parse_method(method_, *net, rep.diags());
     if (!trace || rep.diags().has_errors()) return rep.fail();
     // 4. Simple iteration's state graph.
     auto summary = simple_state_graph(*net, *inputs, graph_, rep.diags());
