@@ -66,6 +66,17 @@ TIDY_FILES = $(shell git ls-files 'engine/*.cpp' 'models/*.cpp' 'netlists/*.cpp'
 tidy: build
 	clang-tidy -p $(BUILD) --quiet $(TIDY_FILES)
 
+# The benchmarks' own Release build (BUILD_RELEASE), $(1) = MVLSIM_BENCH (ON builds the bench
+# executables too). GCC 12 gives -Wrestrict and -Wmaybe-uninitialized false positives at -O3 in
+# libstdc++ string code, so those two stay warnings in this build. Their extra Debian packages
+# are in BENCH_PACKAGES, installed by the bench targets only (not by `make test`).
+BENCH_PACKAGES := iverilog verilator valgrind
+BUILD_RELEASE  ?= build-release
+define configure_release
+cmake -S . -B $(BUILD_RELEASE) -DCMAKE_BUILD_TYPE=Release -DMVLSIM_BENCH=$(1) -DMVLSIM_WERROR=ON \
+  "-DCMAKE_CXX_FLAGS=-Wno-error=restrict -Wno-error=maybe-uninitialized" $(CMAKE_FLAGS)
+endef
+
 bench-iteration: build
 	$(BUILD)/bin/iteration_methods --benchmark_min_time=0.2
 
@@ -75,8 +86,7 @@ bench-iteration: build
 BENCH_ARGS ?=
 bench:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
-	cmake -S . -B $(BUILD_RELEASE) -DCMAKE_BUILD_TYPE=Release -DMVLSIM_BENCH=OFF -DMVLSIM_WERROR=ON \
-	  "-DCMAKE_CXX_FLAGS=-Wno-error=restrict -Wno-error=maybe-uninitialized" $(CMAKE_FLAGS)
+	$(call configure_release,OFF)
 	cmake --build $(BUILD_RELEASE) --target mvlsim -j $(JOBS)
 	python3 bench/compare_engines.py --mvlsim $(BUILD_RELEASE)/bin/mvlsim $(BENCH_ARGS)
 
@@ -85,24 +95,17 @@ bench:
 BENCH_SCALE_ARGS ?=
 bench-scale:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
-	cmake -S . -B $(BUILD_RELEASE) -DCMAKE_BUILD_TYPE=Release -DMVLSIM_BENCH=ON -DMVLSIM_WERROR=ON \
-	  "-DCMAKE_CXX_FLAGS=-Wno-error=restrict -Wno-error=maybe-uninitialized" $(CMAKE_FLAGS)
+	$(call configure_release,ON)
 	cmake --build $(BUILD_RELEASE) --target scale_load -j $(JOBS)
 	python3 bench/bench_scale.py --scale-load $(BUILD_RELEASE)/bin/scale_load $(BENCH_SCALE_ARGS)
 
 # mvlsim run beside Icarus Verilog on the ISCAS circuits (bench/README.md); needs ../shared.
-# Not part of `make test`: its extra Debian packages are in BENCH_PACKAGES, installed here only.
-# Release build of its own; GCC 12 gives -Wrestrict and -Wmaybe-uninitialized false positives at
-# -O3 in libstdc++ string code, so those two stay warnings in this build.
 #   make bench-iscas BENCH_ISCAS_ARGS=--quick
-BENCH_PACKAGES   := iverilog verilator valgrind
-BUILD_RELEASE    ?= build-release
 BENCH_ISCAS_ARGS ?=
 
 bench-iscas:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
-	cmake -S . -B $(BUILD_RELEASE) -DCMAKE_BUILD_TYPE=Release -DMVLSIM_BENCH=OFF -DMVLSIM_WERROR=ON \
-	  "-DCMAKE_CXX_FLAGS=-Wno-error=restrict -Wno-error=maybe-uninitialized" $(CMAKE_FLAGS)
+	$(call configure_release,OFF)
 	cmake --build $(BUILD_RELEASE) --target mvlsim -j $(JOBS)
 	python3 bench/iscas_throughput.py --mvlsim $(BUILD_RELEASE)/bin/mvlsim $(BENCH_ISCAS_ARGS)
 
