@@ -14,17 +14,13 @@ namespace {
 using nlohmann::json;
 using test::run_mvlsim;
 
-json run_json(const std::string& args) {
-  auto r = run_mvlsim(args);
-  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
-  return json::parse(r.out);
-}
+using test::run_mvlsim_json;
 
 const std::string kTrapSpDr =
     "adequacy sine --system wh --realization companion --scheme trap --policy seidel";
 
 TEST(CliAdequacySine, TrapSpDrReproducesThePapersPoint) {
-  const json sim = run_json(kTrapSpDr + " --wkv 300 --x 50 --json");
+  const json sim = run_mvlsim_json(kTrapSpDr + " --wkv 300 --x 50 --json");
   EXPECT_EQ(sim["stable"], true);
   EXPECT_EQ(sim["method"], "simulation");
   EXPECT_NEAR(sim["delA"].get<double>(), 0.386, 0.0005);
@@ -32,14 +28,14 @@ TEST(CliAdequacySine, TrapSpDrReproducesThePapersPoint) {
   EXPECT_LT(sim["pole_radius"].get<double>(), 1.0);
   EXPECT_GT(sim["settling_s"].get<double>(), 0.0);
 
-  const json ana = run_json(kTrapSpDr + " --wkv 300 --x 50 --analytic --json");
+  const json ana = run_mvlsim_json(kTrapSpDr + " --wkv 300 --x 50 --analytic --json");
   EXPECT_EQ(ana["method"], "analytic");
   EXPECT_NEAR(ana["delA"].get<double>(), sim["delA"].get<double>(), 1e-6);
   EXPECT_NEAR(ana["dfi_deg"].get<double>(), sim["dfi_deg"].get<double>(), 1e-6);
 }
 
 TEST(CliAdequacySine, ADivergingModelGivesNoNumbers) {
-  const json j = run_json(kTrapSpDr + " --wkv 200 --x 50 --json");
+  const json j = run_mvlsim_json(kTrapSpDr + " --wkv 200 --x 50 --json");
   EXPECT_EQ(j["stable"], false);
   EXPECT_GT(j["pole_radius"].get<double>(), 1.0);
   EXPECT_TRUE(j["delA"].is_null());
@@ -47,13 +43,13 @@ TEST(CliAdequacySine, ADivergingModelGivesNoNumbers) {
 }
 
 TEST(CliAdequacySine, ThresholdsOfSeidelAndImplicit) {
-  const json seidel = run_json(
+  const json seidel = run_mvlsim_json(
       "adequacy threshold --system wh --realization companion --scheme trap --policy seidel "
       "--json");
   ASSERT_FALSE(seidel["wkv_min"].is_null());
   EXPECT_GT(seidel["wkv_min"].get<double>(), 210.0);
   EXPECT_LT(seidel["wkv_min"].get<double>(), 220.0);
-  const json implicit = run_json(
+  const json implicit = run_mvlsim_json(
       "adequacy threshold --system wh --realization cascade --scheme trap --policy implicit "
       "--json");
   EXPECT_TRUE(implicit["wkv_min"].is_null());

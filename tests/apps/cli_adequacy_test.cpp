@@ -8,7 +8,6 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "models/control/analysis/c2d.hpp"
 #include "models/control/analysis/model_error.hpp"
@@ -20,21 +19,10 @@ namespace {
 using nlohmann::json;
 using test::run_mvlsim;
 
-json run_json(const std::string& args) {
-  auto r = run_mvlsim(args);
-  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
-  return json::parse(r.out);
-}
+using test::run_mvlsim_json;
 
 std::string temp_path(const std::string& name) {
   return ::testing::TempDir() + "adeq-" + std::to_string(::getpid()) + "-" + name;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // A minimal XML well-formedness check: a prolog, one root <svg>, balanced tags, escaped text.
@@ -74,7 +62,7 @@ int check_xml(const std::string& text, const std::string& count_tag) {
 }
 
 TEST(CliAdequacy, KmJson) {
-  json j = run_json("adequacy km --json --scheme trap --wbar 0.1,0.5,1");
+  json j = run_mvlsim_json("adequacy km --json --scheme trap --wbar 0.1,0.5,1");
   EXPECT_EQ(j["scheme"], "trap");
   ASSERT_EQ(j["points"].size(), 3u);
   const double ws[] = {0.1, 0.5, 1.0};
@@ -85,12 +73,12 @@ TEST(CliAdequacy, KmJson) {
     EXPECT_EQ(p["phase_deg"].get<double>(), 0.0);
   }
   // Simpson 1/3 over-integrates: K_m = mu - 1, phase 180 (the spec's repair).
-  json s = run_json("adequacy km --json --scheme simp13 --wbar 1");
+  json s = run_mvlsim_json("adequacy km --json --scheme simp13 --wbar 1");
   double mu = 1 / std::sin(1.0) * (2 + std::cos(1.0)) / 3;
   EXPECT_NEAR(s["points"][0]["Km"].get<double>(), mu - 1, 1e-14);
   EXPECT_EQ(s["points"][0]["phase_deg"].get<double>(), 180.0);
   // At the pole of Simpson 1/3 (wbar = pi) K_m is infinite: null in JSON.
-  json pole = run_json("adequacy km --json --scheme simp13 --wbar 3.141592653589793");
+  json pole = run_mvlsim_json("adequacy km --json --scheme simp13 --wbar 3.141592653589793");
   EXPECT_TRUE(pole["points"][0]["Km"].is_null() || pole["points"][0]["Km"].get<double>() > 1e10);
 }
 
@@ -100,7 +88,7 @@ TEST(CliAdequacy, KmTextAndPlot) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("K_m of scheme rect"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("plot: " + svg), std::string::npos);
-  std::string text = read(svg);
+  std::string text = test::slurp_file(svg);
   EXPECT_GE(check_xml(text, "polyline"), 6);  // one curve (or more pieces) per scheme
   for (const char* name : {"rect", "trap", "simp13", "simp38", "weddle", "rk4"})
     EXPECT_NE(text.find(std::string(">") + name + "<"), std::string::npos) << name;
@@ -108,7 +96,7 @@ TEST(CliAdequacy, KmTextAndPlot) {
 }
 
 TEST(CliAdequacy, TfJson) {
-  json j = run_json("adequacy tf --json --system wh");
+  json j = run_mvlsim_json("adequacy tf --json --system wh");
   EXPECT_NEAR(j["Omega"].get<double>(), 5.31890, 1e-5);
   ASSERT_EQ(j["d"].size(), 8u);
   ASSERT_EQ(j["c"].size(), 5u);
@@ -121,11 +109,11 @@ TEST(CliAdequacy, TfJson) {
   EXPECT_LT(wn, 36.0);
   EXPECT_DOUBLE_EQ(j["wkv"].get<double>(), 2 * wn);
   EXPECT_EQ(j["threshold"].get<double>(), 0.004);
-  json j01 = run_json("adequacy tf --json --threshold 0.01");
+  json j01 = run_mvlsim_json("adequacy tf --json --threshold 0.01");
   EXPECT_LT(j01["nyquist_w"].get<double>(), wn);
   // The example files give the same system.
   for (const char* f : {"control/wh.tf", "control/wh_links.tf"}) {
-    json k = run_json("adequacy tf --json --system " + test::example(f));
+    json k = run_mvlsim_json("adequacy tf --json --system " + test::example(f));
     EXPECT_NEAR(k["Omega"].get<double>(), j["Omega"].get<double>(), 1e-12);
     EXPECT_NEAR(k["nyquist_w"].get<double>(), wn, 1e-9);
   }
@@ -135,7 +123,7 @@ TEST(CliAdequacy, TfJson) {
 }
 
 TEST(CliAdequacy, ErrorJson) {
-  json j = run_json("adequacy error --json --system wh --scheme trap --wkv 300 --w 1,5,10");
+  json j = run_mvlsim_json("adequacy error --json --system wh --scheme trap --wkv 300 --w 1,5,10");
   ASSERT_EQ(j["points"].size(), 3u);
   const auto& wh = control::wh_system();
   double T = control::period(300);
@@ -150,18 +138,18 @@ TEST(CliAdequacy, ErrorJson) {
   EXPECT_TRUE(j["wkv_min_stable"].is_null());
   EXPECT_TRUE(j["stable_at_any_wkv"].get<bool>());
   // Simpson 1/3: N small, but the model diverges (Milne's parasitic root).
-  json s = run_json("adequacy error --json --scheme simp13 --wkv 300 --w 1");
+  json s = run_mvlsim_json("adequacy error --json --scheme simp13 --wkv 300 --w 1");
   EXPECT_FALSE(s["stable"].get<bool>());
   EXPECT_GT(s["pole_radius"].get<double>(), 1.0);
   EXPECT_LT(s["points"][0]["N_abs"].get<double>(), 1e-3);
   // rect: a finite smallest stable w_kv, and it is stable just above it.
-  json r = run_json("adequacy error --json --scheme rect --wkv 1000 --w 1");
+  json r = run_mvlsim_json("adequacy error --json --scheme rect --wkv 1000 --w 1");
   ASSERT_TRUE(r["wkv_min_stable"].is_number());
   double wmin = r["wkv_min_stable"].get<double>();
-  json above =
-      run_json("adequacy error --json --scheme rect --w 1 --wkv " + std::to_string(wmin * 1.001));
-  json below =
-      run_json("adequacy error --json --scheme rect --w 1 --wkv " + std::to_string(wmin * 0.999));
+  json above = run_mvlsim_json("adequacy error --json --scheme rect --w 1 --wkv " +
+                               std::to_string(wmin * 1.001));
+  json below = run_mvlsim_json("adequacy error --json --scheme rect --w 1 --wkv " +
+                               std::to_string(wmin * 0.999));
   EXPECT_TRUE(above["stable"].get<bool>());
   EXPECT_FALSE(below["stable"].get<bool>());
 }
@@ -171,14 +159,14 @@ TEST(CliAdequacy, ErrorTextAndPlot) {
   auto r = run_mvlsim("adequacy error --scheme simp13 --wkv 70 --w 1,5 --plot " + svg);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("UNSTABLE"), std::string::npos) << r.out;
-  std::string text = read(svg);
+  std::string text = test::slurp_file(svg);
   EXPECT_GE(check_xml(text, "polyline"), 7);  // |W| and 3 models; 3 N curves
   EXPECT_NE(text.find("Relative model error"), std::string::npos);
   std::remove(svg.c_str());
 }
 
 TEST(CliAdequacy, C2dJson) {
-  json p = run_json("adequacy c2d --json --method prewarp --wkv 150 --x 10");
+  json p = run_mvlsim_json("adequacy c2d --json --method prewarp --wkv 150 --x 10");
   EXPECT_NEAR(p["delA"].get<double>(), 0.0, 1e-9);
   EXPECT_NEAR(p["dfi_deg"].get<double>(), 0.0, 1e-7);
   EXPECT_TRUE(p["stable"].get<bool>());
@@ -186,7 +174,7 @@ TEST(CliAdequacy, C2dJson) {
   const auto& wh = control::wh_system();
   for (control::C2dMethod m : control::kAllC2dMethods) {
     std::string name = control::c2d_method_name(m);
-    json j = run_json("adequacy c2d --json --method " + name + " --wkv 300 --x 50");
+    json j = run_mvlsim_json("adequacy c2d --json --method " + name + " --wkv 300 --x 50");
     control::ZTransfer h = control::discretize(wh, m, control::period(300), 6.0);
     double radius = control::pole_radius(h);
     EXPECT_NEAR(j["pole_radius"].get<double>(), radius, 1e-12) << name;
@@ -200,7 +188,7 @@ TEST(CliAdequacy, C2dJson) {
     }
   }
   // zoh lags by about half a sampling period: dfi ~ w_c T / 2 = 360 / (2 x) degrees.
-  json z = run_json("adequacy c2d --json --method zoh --wkv 300 --x 50");
+  json z = run_mvlsim_json("adequacy c2d --json --method zoh --wkv 300 --x 50");
   EXPECT_NEAR(z["dfi_deg"].get<double>(), 3.6, 0.05);
 }
 

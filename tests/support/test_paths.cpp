@@ -35,6 +35,12 @@ std::string slurp_file(const std::string& path) {
   return s.str();
 }
 
+nlohmann::json run_mvlsim_json(const std::string& args) {
+  const CommandResult r = run_mvlsim(args);
+  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
 CommandResult run_mvlsim(const std::string& args, const std::string& stdin_text) {
   auto dir = std::filesystem::temp_directory_path() /
              ("mvlsim-test-" + std::to_string(::getpid()) + "-" +

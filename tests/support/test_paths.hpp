@@ -3,6 +3,8 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/network.hpp"
 
 namespace mvl::test {
@@ -19,6 +21,9 @@ struct CommandResult {
 };
 // Runs build/bin/mvlsim with the given argument string (shell syntax) and captures both streams.
 CommandResult run_mvlsim(const std::string& args, const std::string& stdin_text = "");
+// run_mvlsim that must succeed (a test failure naming the command and its stderr otherwise),
+// with its standard output parsed as JSON.
+nlohmann::json run_mvlsim_json(const std::string& args);
 
 // The bytes of a file; throws std::runtime_error when it cannot be read.
 std::string slurp_file(const std::string& path);
