@@ -32,10 +32,16 @@ class StepObserver {
                        std::span<const VarId> changed, std::span<const Value> state) = 0;
 };
 
+// How the levelized trace's sweep (levelized_run.hpp) runs a tact: over the pending nodes only
+// (sparse), over every node with the pending ones committing (dense), or chosen per tact by the
+// previous tact's share of pending nodes (adaptive). The results are the same; only speed differs.
+enum class SweepForm : std::uint8_t { adaptive, sparse, dense };
+
 struct IterationOptions {
   std::uint32_t change_limit = 1000;  // per variable
   std::uint32_t max_cycle = 64;       // longest cycle of states reported
   StepObserver* observer = nullptr;
+  SweepForm sweep = SweepForm::adaptive;
 };
 
 // failure: a block refused its arguments (a forbidden combination, a conflict of drivers); the

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <tuple>
 
 namespace mvl {
 
@@ -72,8 +73,11 @@ void LevelizedRun::build_sweep() {
   const auto nodes = net_.nodes();
   node_at_.assign(nodes.size(), 0);
   for (std::size_t k = 0; k < nodes.size(); ++k) node_at_[k] = nodes[k].index();
+  auto key = [&](std::uint32_t v) {
+    return std::tuple(rank_[v], prog_.op(v), net_.args(VarId(v)).size());
+  };
   std::stable_sort(node_at_.begin(), node_at_.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return rank_[a] < rank_[b]; });
+                   [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   rank_at_.resize(node_at_.size());
   std::vector<std::uint32_t> pos(net_.var_count(), 0);
   for (std::uint32_t p = 0; p < node_at_.size(); ++p) {
@@ -87,9 +91,38 @@ void LevelizedRun::build_sweep() {
     for (VarId f : readers) fan_pos_.push_back(pos[f.index()]);
   }
   sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
+  dense_.emplace(net_, prog_, node_at_, rank_at_);
+  changed_flags_.assign(net_.var_count(), 0);
+}
+
+// Dense costs about a third of a sparse event per node (bench: make bench, c7552 and s1196), so it
+// pays once a third of the nodes are pending. The first run evaluates everything anyway. A
+// changed node (possible through Iterator::run) would have its flag overwritten before its
+// readers see it, so such a run stays sparse.
+bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
+  if (changed == nullptr) return options_.sweep != SweepForm::sparse;
+  if (options_.sweep == SweepForm::sparse) return false;
+  for (VarId v : *changed)
+    if (net_.is_node(v)) return false;
+  return options_.sweep == SweepForm::dense || last_evaluations_ * 3 >= node_at_.size();
+}
+
+void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
+  if (changed != nullptr)
+    for (VarId v : *changed) changed_flags_[v.index()] = 1;
+  DenseSweep::Tact t{r.state.data(),  r.changes.data(), changed_flags_.data(), changed == nullptr,
+                     touched_.data(), touched_count_,   scratch_.data()};
+  dense_->run(t);
+  if (changed != nullptr)
+    for (VarId v : *changed) changed_flags_[v.index()] = 0;
+  touched_count_ = t.touched;
+  r.evaluations += t.evaluations;
+  r.steps += t.steps;
+  last_evaluations_ = t.evaluations;
 }
 
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
+  if (sweep_densely(changed)) return dense_sweep(r, changed);
   std::uint64_t* bits = sweep_bits_.data();
   const std::size_t words = sweep_bits_.size();
   if (changed == nullptr) {
@@ -115,6 +148,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   // Readers sit at higher positions than what they read, so one upward scan settles the tact.
   for (std::size_t w = 0; w < words; ++w) {
     std::uint64_t word = bits[w];
+    bits[w] = 0;
     while (word != 0) {
       const std::uint32_t p =
           static_cast<std::uint32_t>(w * 64) + static_cast<std::uint32_t>(std::countr_zero(word));
@@ -126,21 +160,19 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
       const Value x = prog_.eval(v, state, scratch);
       if (x == state[v]) continue;
       state[v] = x;
-      if (changes[v]++ == 0) touched_at[touched++] = v;
+      // A node changes at most once in a sweep, and every count starts at zero.
+      changes[v] = 1;
+      touched_at[touched++] = v;
       const std::uint32_t* f = fan_pos + fan_begin[v];
       const std::uint32_t* const end = fan_pos + fan_begin[v + 1];
-      for (; f != end; ++f) {
-        // A reader in this word joins the scan at once; later words are read when reached.
-        const std::uint64_t bit = std::uint64_t{1} << (*f & 63);
-        if ((*f >> 6) == w)
-          word |= bit;
-        else
-          bits[*f >> 6] |= bit;
-      }
+      for (; f != end; ++f) bits[*f >> 6] |= std::uint64_t{1} << (*f & 63);
+      // Readers in this word join the scan at once; later words are read when reached.
+      word |= bits[w];
+      bits[w] = 0;
     }
-    bits[w] = 0;
   }
   touched_count_ = touched;
+  last_evaluations_ = evaluations;
   r.evaluations += evaluations;
   r.steps += steps;
 }

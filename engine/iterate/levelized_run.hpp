@@ -12,12 +12,16 @@
 // the nodes in rank order, each evaluated at most once; then the nodes are numbered by rank
 // (positions) and the pending set is a bitmap over positions, scanned upwards, instead of buckets.
 // It computes what the buckets would, step for step (a step is a rank), with a fraction of the
-// bookkeeping per event.
+// bookkeeping per event. Within a rank the nodes are grouped by operation and arity, which makes
+// the evaluation's switch predictable. When most nodes are pending, the dense form
+// (dense_sweep.hpp) computes the same sweep without branches.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "engine/compiled/eval_program.hpp"
+#include "engine/iterate/dense_sweep.hpp"
 #include "engine/iterate/iterator.hpp"
 
 namespace mvl {
@@ -41,6 +45,8 @@ class LevelizedRun {
   // One step; false when a block refused its arguments (the failure is in r, nothing committed).
   bool step(IterationResult& r);
   void sweep(IterationResult& r, const std::span<const VarId>* changed);
+  bool sweep_densely(const std::span<const VarId>* changed) const;
+  void dense_sweep(IterationResult& r, const std::span<const VarId>* changed);
   void build_sweep();
   // Steps up to the end of the current round; true when the run ended (solved or failed).
   bool round(IterationResult& r);
@@ -86,6 +92,9 @@ class LevelizedRun {
   std::vector<std::uint32_t> fan_begin_;   // by VarId index, var_count()+1 entries
   std::vector<std::uint32_t> fan_pos_;     // the positions of each variable's readers
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
+  std::optional<DenseSweep> dense_;
+  std::vector<std::uint8_t> changed_flags_;  // by VarId index, DenseSweep::Tact::changed
+  std::uint64_t last_evaluations_ = 0;       // of the previous sweep
 };
 
 }  // namespace mvl

@@ -22,6 +22,21 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       words += w;
     }
   memory_.resize(words);
+  for (std::uint32_t i = 0; i < net.registers().size(); ++i) {
+    const VarId r = net.registers()[i];
+    if (memory_at_[i] != kNoMemory) continue;
+    const BoolForm form = net.block(r).bool_form();
+    if (net.may_fail(r)) {
+      checked_regs_.push_back(i);
+    } else if (form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
+               net.args(r).size() == 1) {
+      copy_regs_.push_back(i);
+      copy_from_.push_back(net.args(r)[0].index());
+    } else {
+      plain_regs_.push_back(i);
+    }
+  }
+  changed_.reserve(net.inputs().size() + net.registers().size());
   reset();
 }
 
@@ -83,12 +98,18 @@ bool Simulator::clock() {
   const auto regs = net_.registers();
   // The levelized trace's compiled program has the registers' equations too.
   const EvalProgram* program = iterator_->program();
-  for (std::size_t i = 0; i < regs.size(); ++i) {
-    if (memory_at_[i] != kNoMemory) continue;  // clock_memories()
-    next_regs_[i] = program != nullptr
-                        ? program->eval(regs[i].index(), last_.state.data(), scratch_.data())
-                        : net_.eval(regs[i], last_.state, scratch_);
-    if (!net_.may_fail(regs[i])) continue;
+  Value* const next = next_regs_.data();
+  for (std::size_t k = 0; k < copy_regs_.size(); ++k)
+    next[copy_regs_[k]] = last_.state[copy_from_[k]];
+  if (program != nullptr) {
+    const Value* const state = last_.state.data();
+    Value* const scratch = scratch_.data();
+    for (std::uint32_t i : plain_regs_) next[i] = program->eval(regs[i].index(), state, scratch);
+  } else {
+    for (std::uint32_t i : plain_regs_) next[i] = net_.eval(regs[i], last_.state, scratch_);
+  }
+  for (std::uint32_t i : checked_regs_) {
+    next[i] = net_.eval(regs[i], last_.state, scratch_);
     if (auto why = net_.failure(regs[i], last_.state, scratch_)) {
       last_.status = IterationStatus::failure;
       last_.failed = regs[i];
@@ -98,7 +119,13 @@ bool Simulator::clock() {
   }
   if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
-  for (std::size_t i = 0; i < regs.size(); ++i) set_register(regs[i], next_regs_[i]);
+  Value* const state = last_.state.data();
+  for (std::size_t i = 0; i < regs.size(); ++i) {
+    Value& slot = state[regs[i].index()];
+    if (slot == next[i]) continue;
+    slot = next[i];
+    changed_.push_back(regs[i]);
+  }
   return true;
 }
 

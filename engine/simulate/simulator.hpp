@@ -84,6 +84,10 @@ class Simulator {
   static constexpr std::size_t kNoMemory = SIZE_MAX;
   std::vector<Value> memory_;
   std::vector<std::size_t> memory_at_;
+  // The ordinals of the registers without memory, by how clock() computes their next value: a
+  // copy of one variable (a binary buffer: a D flip-flop), the compiled program or the block
+  // (plain), or the block asked whether it refuses its arguments (checked).
+  std::vector<std::uint32_t> copy_regs_, copy_from_, plain_regs_, checked_regs_;
   // Active-structure mode: the tracker and the iterator of its ranked trace.
   std::unique_ptr<ActiveStructureTracker> active_;
   std::optional<Iterator> active_iterator_;

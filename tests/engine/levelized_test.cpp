@@ -14,12 +14,13 @@
 #include "engine/simulate/simulator.hpp"
 #include "engine/structure/structure.hpp"
 #include "support/random_network.hpp"
+#include "support/sweep_testing.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
 namespace {
 
-Trace levelized(const Network& net) { return Trace::levelized(net, Structure::compute(net)); }
+using test::levelized;
 
 State start_with_inputs(const Network& net, std::mt19937_64& rng) {
   return test::random_state(net, rng);
@@ -342,19 +343,14 @@ TEST(Levelized, RerunResetsChangeCounts) {
 }
 
 // The sweep (levelized_run.hpp: acyclic networks, no observer) against the buckets (forced by an
-// observer that records nothing): equal state, steps, evaluations and change counts at every
-// tact of random acyclic networks, incremental tacts included.
-class Silent final : public StepObserver {
- public:
-  void on_step(std::uint64_t, std::span<const VarId>, std::span<const VarId>,
-               std::span<const Value>) override {}
-};
-
+// observer that records nothing), in its adaptive and its dense form: equal state, steps,
+// evaluations and change counts at every tact of random acyclic networks (tables, four-state
+// gates and binary ones), incremental tacts included.
 TEST(Levelized, SweepEqualsTheBucketsStepForStep) {
   std::mt19937_64 rng(11);
   test::RandomNetworkOptions opt = acyclic_options(10, 4);
   opt.min_inputs = 1;
-  Silent silent;
+  test::SilentObserver silent;
   int compared = 0;
   for (int trial = 0; trial < 1000; ++trial) {
     Network net = test::random_network(rng, opt);
@@ -366,7 +362,10 @@ TEST(Levelized, SweepEqualsTheBucketsStepForStep) {
     observed.observer = &silent;
     ASSERT_TRUE(Iterator(net, levelized(net)).sweeps());
     ASSERT_FALSE(Iterator(net, levelized(net), observed).sweeps());
-    Simulator sweep(net, levelized(net)), buckets(net, levelized(net), observed);
+    IterationOptions dense_form;
+    dense_form.sweep = SweepForm::dense;
+    Simulator sweep(net, levelized(net)), buckets(net, levelized(net), observed),
+        dense(net, levelized(net), dense_form);
     for (int t = 0; t < 10; ++t) {
       const std::vector<Value> in = inputs_of(net, test::random_state(net, rng));
       const IterationResult& a = sweep.settle(in);
@@ -377,7 +376,12 @@ TEST(Levelized, SweepEqualsTheBucketsStepForStep) {
       EXPECT_EQ(a.steps, b.steps) << test::to_native_text(net);
       EXPECT_EQ(a.evaluations, b.evaluations) << test::to_native_text(net);
       EXPECT_EQ(a.changes, b.changes) << test::to_native_text(net);
-      ASSERT_TRUE(sweep.clock() && buckets.clock());
+      const IterationResult& d = dense.settle(in);
+      EXPECT_EQ(d.state, b.state) << test::to_native_text(net);
+      EXPECT_EQ(d.steps, b.steps) << test::to_native_text(net);
+      EXPECT_EQ(d.evaluations, b.evaluations) << test::to_native_text(net);
+      EXPECT_EQ(d.changes, b.changes) << test::to_native_text(net);
+      ASSERT_TRUE(sweep.clock() && buckets.clock() && dense.clock());
       ++compared;
     }
   }

@@ -1,0 +1,145 @@
+// The dense form of the levelized sweep (engine/iterate/dense_sweep.hpp) against the sparse one
+// and against the buckets (the sweep turned off by an observer): every tact of random acyclic
+// .bench circuits with flip-flops, gates of arity 1 to 6 (each fixed loop, the run-time arity
+// loop and the generic path), with tacts that change every input and tacts that change one, so
+// that the adaptive form switches both ways.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/iterate/iterator.hpp"
+#include "engine/iterate/trace.hpp"
+#include "engine/simulate/simulator.hpp"
+#include "engine/structure/structure.hpp"
+#include "support/sweep_testing.hpp"
+#include "support/test_paths.hpp"
+
+namespace mvl {
+namespace {
+
+using test::levelized;
+
+// Inputs i0.., gates g0.. each reading earlier gates, inputs or flip-flop outputs q0.. (so the
+// combinational part is acyclic); a flip-flop latches every seventh gate.
+std::string random_bench(std::mt19937_64& rng, int inputs, int gates) {
+  static const char* const kKinds[] = {"AND", "NAND", "OR", "NOR", "XOR", "XNOR"};
+  std::string text;
+  std::vector<std::string> signals;
+  for (int i = 0; i < inputs; ++i) {
+    text += "INPUT(i" + std::to_string(i) + ")\n";
+    signals.push_back("i" + std::to_string(i));
+  }
+  const int dffs = gates / 7;
+  for (int d = 0; d < dffs; ++d) signals.push_back("q" + std::to_string(d));
+  for (int g = 0; g < gates; ++g) {
+    const int arity = static_cast<int>(rng() % 6) + 1;
+    std::string kind = arity == 1 ? (rng() % 2 ? "NOT" : "BUFF") : kKinds[rng() % 6];
+    std::string line = "g" + std::to_string(g) + " = " + kind + "(";
+    for (int a = 0; a < arity; ++a) {
+      // Mostly recent signals, so that the circuit is deep and its ranks hold several runs.
+      const std::size_t back = std::min<std::size_t>(signals.size(), 12);
+      const std::size_t k =
+          rng() % 3 == 0 ? rng() % signals.size() : signals.size() - 1 - rng() % back;
+      line += (a ? ", " : "") + signals[k];
+    }
+    text += line + ")\n";
+    signals.push_back("g" + std::to_string(g));
+  }
+  for (int d = 0; d < dffs; ++d)
+    text += "q" + std::to_string(d) + " = DFF(g" + std::to_string(7 * d + 3) + ")\n";
+  text += "OUTPUT(g" + std::to_string(gates - 1) + ")\n";
+  return text;
+}
+
+IterationOptions with_form(SweepForm form) {
+  IterationOptions o;
+  o.sweep = form;
+  return o;
+}
+
+TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
+  std::mt19937_64 rng(20261212);
+  test::SilentObserver silent;
+  IterationOptions observed;
+  observed.observer = &silent;
+  int dense_tacts_compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int inputs = 2 + static_cast<int>(rng() % 10);
+    Network net =
+        test::parse_or_fail(random_bench(rng, inputs, 20 + static_cast<int>(rng() % 200)), "bench");
+    Simulator buckets(net, levelized(net), observed);
+    std::vector<Simulator> sweeps;
+    sweeps.reserve(3);
+    for (SweepForm f : {SweepForm::sparse, SweepForm::dense, SweepForm::adaptive})
+      sweeps.emplace_back(net, levelized(net), with_form(f));
+    ASSERT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());
+    std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
+    for (int t = 0; t < 30; ++t) {
+      // Busy tacts (every input drawn) and quiet ones (one input flipped).
+      if (t % 10 < 5) {
+        for (Value& v : in) v = rng() % 2;
+      } else {
+        in[rng() % in.size()] ^= 1;
+      }
+      const IterationResult& want = buckets.settle(in);
+      ASSERT_EQ(want.status, IterationStatus::solved);
+      for (Simulator& s : sweeps) {
+        const IterationResult& got = s.settle(in);
+        ASSERT_EQ(got.status, IterationStatus::solved);
+        ASSERT_EQ(got.state, want.state) << "trial " << trial << " tact " << t;
+        ASSERT_EQ(got.steps, want.steps) << "trial " << trial << " tact " << t;
+        ASSERT_EQ(got.evaluations, want.evaluations) << "trial " << trial << " tact " << t;
+        ASSERT_EQ(got.changes, want.changes) << "trial " << trial << " tact " << t;
+        ASSERT_TRUE(s.clock());
+      }
+      ASSERT_TRUE(buckets.clock());
+      ++dense_tacts_compared;
+    }
+  }
+  EXPECT_EQ(dense_tacts_compared, 40 * 30);
+}
+
+// A hand-checked tact: y = NAND(a, b), z = NOR(y, c), w = XOR(a, b, c); only c changes, so the
+// dense form evaluates every node but counts (and commits) only z and w, the readers of c.
+TEST(DenseSweep, CountsOnlyThePendingNodes) {
+  Network net = test::parse_or_fail(
+      "INPUT(a)\nINPUT(b)\nINPUT(c)\nOUTPUT(z)\nOUTPUT(w)\n"
+      "y = NAND(a, b)\nz = NOR(y, c)\nw = XOR(a, b, c)\n",
+      "bench");
+  Simulator s(net, levelized(net), with_form(SweepForm::dense));
+  const IterationResult& first = s.settle(std::vector<Value>{1, 1, 0});
+  EXPECT_EQ(first.evaluations, 3u);  // the first tact evaluates everything
+  EXPECT_EQ(first.state[net.find("y")->index()], 0u);
+  EXPECT_EQ(first.state[net.find("z")->index()], 1u);
+  EXPECT_EQ(first.state[net.find("w")->index()], 0u);
+  const IterationResult& second = s.settle(std::vector<Value>{1, 1, 1});
+  EXPECT_EQ(second.evaluations, 2u);
+  EXPECT_EQ(second.steps, 2u);  // w (rank 1, beside y) and z (rank 2)
+  EXPECT_EQ(second.state[net.find("z")->index()], 0u);
+  EXPECT_EQ(second.state[net.find("w")->index()], 1u);
+  EXPECT_EQ(second.changes[net.find("y")->index()], 0u);
+  EXPECT_EQ(second.changes[net.find("z")->index()], 1u);
+  EXPECT_EQ(second.changes[net.find("w")->index()], 1u);
+  const IterationResult& third = s.settle(std::vector<Value>{1, 1, 1});
+  EXPECT_EQ(third.evaluations, 0u);
+  EXPECT_EQ(third.steps, 0u);
+  EXPECT_EQ(third.changes[net.find("z")->index()], 0u);
+}
+
+// Iterator::run may name a node as changed; its readers must be pending although the dense form
+// would overwrite the node's flag, so such a run is swept sparsely, with the same result.
+TEST(DenseSweep, AChangedNodeIsHonoured) {
+  Network net = test::parse_or_fail("INPUT(a)\nOUTPUT(z)\ny = NOT(a)\nz = BUFF(y)\n", "bench");
+  Iterator dense(net, levelized(net), with_form(SweepForm::dense));
+  State s = dense.run(net.first_state()).state;
+  s[net.find("y")->index()] ^= 1;  // y now disagrees with z
+  const VarId changed[] = {*net.find("y")};
+  IterationResult r = dense.run(s, changed);
+  EXPECT_EQ(r.evaluations, 1u);  // z only
+  EXPECT_EQ(r.state[net.find("z")->index()], s[net.find("y")->index()]);
+}
+
+}  // namespace
+}  // namespace mvl
