@@ -74,11 +74,9 @@ std::uint64_t DenseSweep::fixed(const Run& run, Tact& t) const {
   Value* const state = t.state;
   std::uint8_t* const changed = t.changed;
   std::uint32_t* const changes = t.changes;
-  std::uint32_t* const touched_at = t.touched_at;
   const std::uint32_t* const out = out_.data();
   const std::uint32_t end = run.end;
   const std::uint32_t n = kArity != 0 ? kArity : run.arity;
-  std::size_t touched = t.touched;
   std::uint64_t evaluations = 0;
   const std::uint32_t* a = args_.data() + run.arg_begin;
   for (std::uint32_t p = run.begin; p < end; ++p, a += n) {
@@ -94,11 +92,8 @@ std::uint64_t DenseSweep::fixed(const Run& run, Tact& t) const {
     state[v] = c != 0 ? x : old;
     changed[v] = static_cast<std::uint8_t>(c);
     changes[v] = c;
-    touched_at[touched] = v;
-    touched += c;
     evaluations += pending;
   }
-  t.touched = touched;
   return evaluations;
 }
 
@@ -119,8 +114,6 @@ std::uint64_t DenseSweep::generic(const Run& run, Tact& t) const {
     t.state[v] = x;
     t.changed[v] = static_cast<std::uint8_t>(c);
     t.changes[v] = c;
-    t.touched_at[t.touched] = v;
-    t.touched += c;
     evaluations += pending;
   }
   return evaluations;

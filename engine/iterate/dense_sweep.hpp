@@ -26,14 +26,12 @@ class DenseSweep {
 
   struct Tact {
     Value* state;            // by VarId index
-    std::uint32_t* changes;  // by VarId index, 0 for every node on entry
+    std::uint32_t* changes;  // by VarId index: every node's is written (0 or 1)
     // By VarId index: 1 for the inputs and registers that changed since the last tact, 0 for the
     // other ones; the nodes' entries are written here. Ignored (every node pending) when all.
     std::uint8_t* changed;
     bool all;
-    std::uint32_t* touched_at;  // the nodes that changed are appended here...
-    std::size_t touched;        // ...from this count, which the tact raises
-    Value* scratch;             // max(1, max_arity) entries, for the virtual call
+    Value* scratch;  // max(1, max_arity) entries, for the virtual call
     std::uint64_t evaluations = 0;
     std::uint64_t steps = 0;
   };

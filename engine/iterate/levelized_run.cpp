@@ -110,12 +110,12 @@ bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
 void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
   if (changed != nullptr)
     for (VarId v : *changed) changed_flags_[v.index()] = 1;
-  DenseSweep::Tact t{r.state.data(),  r.changes.data(), changed_flags_.data(), changed == nullptr,
-                     touched_.data(), touched_count_,   scratch_.data()};
+  DenseSweep::Tact t{r.state.data(), r.changes.data(), changed_flags_.data(), changed == nullptr,
+                     scratch_.data()};
   dense_->run(t);
   if (changed != nullptr)
     for (VarId v : *changed) changed_flags_[v.index()] = 0;
-  touched_count_ = t.touched;
+  counts_written_ = true;
   r.evaluations += t.evaluations;
   r.steps += t.steps;
   last_evaluations_ = t.evaluations;
@@ -123,6 +123,10 @@ void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>*
 
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
   if (sweep_densely(changed)) return dense_sweep(r, changed);
+  if (counts_written_) {
+    for (std::uint32_t v : node_at_) r.changes[v] = 0;
+    counts_written_ = false;
+  }
   std::uint64_t* bits = sweep_bits_.data();
   const std::size_t words = sweep_bits_.size();
   if (changed == nullptr) {

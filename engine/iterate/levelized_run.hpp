@@ -35,7 +35,8 @@ class LevelizedRun {
   // With `changed`, the pending equations are the readers of those variables (the start solved
   // the system before they changed); without, every equation.
   void run(IterationResult& r, const std::span<const VarId>* changed);
-  // The variables whose change count the last run raised from zero (to reset them cheaply).
+  // The variables whose change count the last run raised from zero (to reset them cheaply);
+  // after a dense sweep, none: the next run writes or clears every node's count itself.
   std::span<const std::uint32_t> touched() const { return {touched_.data(), touched_count_}; }
   void clear_touched() { touched_count_ = 0; }
   const EvalProgram& program() const { return prog_; }
@@ -95,6 +96,9 @@ class LevelizedRun {
   std::optional<DenseSweep> dense_;
   std::vector<std::uint8_t> changed_flags_;  // by VarId index, DenseSweep::Tact::changed
   std::uint64_t last_evaluations_ = 0;       // of the previous sweep
+  // The last sweep was dense: it wrote every node's change count (touched_ lists none of them),
+  // so a sparse sweep, which counts up from zero, clears them first.
+  bool counts_written_ = false;
 };
 
 }  // namespace mvl

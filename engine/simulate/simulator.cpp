@@ -60,12 +60,20 @@ void Simulator::reset(bool zero_registers) {
 const IterationResult& Simulator::settle(std::span<const Value> inputs) {
   State state = std::move(last_.state);
   const auto ins = net_.inputs();
-  for (std::size_t i = 0; i < ins.size() && i < inputs.size(); ++i) {
-    Value& v = state[ins[i].index()];
-    if (v == inputs[i]) continue;
+  // Branch-free: whether an input changed is as good as random from tact to tact.
+  const std::size_t n = std::min(ins.size(), inputs.size());
+  const std::size_t base = changed_.size();
+  changed_.resize(base + n);
+  VarId* const out = changed_.data() + base;
+  Value* const s = state.data();
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Value& v = s[ins[i].index()];
+    out[k] = ins[i];
+    k += v != inputs[i];
     v = inputs[i];
-    changed_.push_back(ins[i]);
   }
+  changed_.resize(base + k);
   if (active_ && active_->update(state, tact_))
     active_iterator_.emplace(net_, Trace::steps(active_->structure().rank_sets()), options_);
   solve(std::move(state));

@@ -55,6 +55,22 @@ class CharCodes {
       }
       of_input_.push_back(tables_[k].get());
     }
+    if (tables_.size() == 1) uniform_ = tables_[0].get();
+  }
+  // Appends the codes of a line of one character per input; false, with nothing appended, when
+  // a character is not a value of its input's domain (a space included).
+  bool append_row(std::string_view line, std::vector<Value>& out) const {
+    const std::size_t base = out.size();
+    out.resize(base + line.size());
+    Value* row = out.data() + base;
+    bool bad = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const CharTable& t = uniform_ != nullptr ? *uniform_ : *of_input_[i];
+      row[i] = t[static_cast<unsigned char>(line[i])];
+      bad |= row[i] == kNoCode;
+    }
+    if (bad) out.resize(base);
+    return !bad;
   }
   Value code(std::size_t input, char c) const {
     return (*of_input_[input])[static_cast<unsigned char>(c)];
@@ -63,6 +79,7 @@ class CharCodes {
  private:
   std::vector<std::unique_ptr<CharTable>> tables_;
   std::vector<const CharTable*> of_input_;
+  const CharTable* uniform_ = nullptr;  // every input's table, when they share one
 };
 
 std::string wrong_count(std::size_t inputs, std::size_t found) {
@@ -104,6 +121,11 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
     pos = end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    // The usual line, one character per input, without splitting it into tokens; a line that
+    // does not fit is read again below, which says what is wrong with it.
+    if (inputs.size() > 1 && line.size() == inputs.size() && line[0] != '#' &&
+        chars.append_row(line, stim.values))
+      continue;
     split(line, tokens);
     if (tokens.empty() || tokens[0].text[0] == '#') continue;
 
