@@ -109,7 +109,7 @@ class Run final : public Command {
     }
     const std::uint64_t tacts =
         tacts_ ? *tacts_ : (stim ? static_cast<std::uint64_t>(stim->tacts()) : 0);
-    if (stim && stim->width != 0 && tacts > stim->tacts()) {
+    if (stim && stim->width() != 0 && tacts > stim->tacts()) {
       rep.diags().error(codes::kLimit, {},
                         fmt::format("--tacts {} asks for more tacts than the stimulus has ({})",
                                     tacts, stim->tacts()));

@@ -89,11 +89,13 @@ int main(int argc, char** argv) {
 
   // Random 0/1 vectors.
   std::mt19937_64 rng(1);
-  mvl::Stimulus stim;
-  stim.width = net->inputs().size();
+  mvl::Stimulus stim(net->inputs().size());
   const std::size_t total = std::max(vectors, scalar_vectors);
-  stim.values.resize(total * stim.width);
-  for (auto& v : stim.values) v = rng() & 1;
+  std::vector<mvl::Value> row(stim.width());
+  for (std::size_t t = 0; t < total; ++t) {
+    for (auto& v : row) v = rng() & 1;
+    stim.append(row);
+  }
 
   // Scalar engine, event trace.
   double scalar_vps = 0;

@@ -230,7 +230,7 @@ bool ParallelEngine::load(const Stimulus* stim, std::uint64_t tacts, const Paral
   const std::size_t groups = consecutive_ ? 1 : (streams + lanes - 1) / lanes;
   frames_ = consecutive_ ? (tacts + lanes - 1) / lanes : groups * tacts;
   const std::size_t ni = prog_.inputs.size();
-  const std::size_t width = stim ? stim->width : 0;
+  const std::size_t width = stim ? stim->width() : 0;
   if (ni != 0 && (width != ni || stim->tacts() < streams * tacts)) {
     diags.error(
         codes::kLimit, {},
@@ -243,11 +243,11 @@ bool ParallelEngine::load(const Stimulus* stim, std::uint64_t tacts, const Paral
   auto put = [&](std::uint64_t frame, std::size_t q, std::size_t row) {
     const std::size_t w = q / 64;
     const std::uint64_t bit = std::uint64_t{1} << (q % 64);
-    const Value* v = stim->values.data() + row * width;
     for (std::size_t i = 0; i < ni; ++i) {
       const std::size_t at = (frame * ni + i) * words_ + w;
-      if (v[i] & 1) in0_[at] |= bit;
-      if ((v[i] & 2) && !in1_.empty()) in1_[at] |= bit;
+      const Value v = stim->value(row, i);
+      if (v & 1) in0_[at] |= bit;
+      if ((v & 2) && !in1_.empty()) in1_[at] |= bit;
     }
   };
   if (ni != 0) {

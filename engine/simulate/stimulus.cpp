@@ -57,19 +57,15 @@ class CharCodes {
     }
     if (tables_.size() == 1) uniform_ = tables_[0].get();
   }
-  // Appends the codes of a line of one character per input; false, with nothing appended, when
-  // a character is not a value of its input's domain (a space included).
-  bool append_row(std::string_view line, std::vector<Value>& out) const {
-    const std::size_t base = out.size();
-    out.resize(base + line.size());
-    Value* row = out.data() + base;
+  // The codes of a line of one character per input, into row (as many entries); false when a
+  // character is not a value of its input's domain (a space included).
+  bool decode(std::string_view line, std::vector<Value>& row) const {
     bool bad = false;
     for (std::size_t i = 0; i < line.size(); ++i) {
       const CharTable& t = uniform_ != nullptr ? *uniform_ : *of_input_[i];
       row[i] = t[static_cast<unsigned char>(line[i])];
       bad |= row[i] == kNoCode;
     }
-    if (bad) out.resize(base);
     return !bad;
   }
   Value code(std::size_t input, char c) const {
@@ -94,16 +90,48 @@ std::string wrong_count(std::size_t inputs, std::size_t found) {
 
 }  // namespace
 
+bool Stimulus::fits_bytes(const Network& net) {
+  for (VarId in : net.inputs())
+    if (net.domain(in).size() == 0 || net.domain(in).size() > 256) return false;  // 0: 2^64
+  return true;
+}
+
+std::span<const Value> Stimulus::tact(std::size_t t) const {
+  if (!bytes_) return {wide_.data() + t * width_, width_};
+  row_.resize(width_);
+  const std::uint8_t* v = narrow_.data() + t * width_;
+  for (std::size_t i = 0; i < width_; ++i) row_[i] = v[i];
+  return row_;
+}
+
+void Stimulus::append(std::span<const Value> row) {
+  if (bytes_) {
+    const std::size_t base = narrow_.size();
+    narrow_.resize(base + row.size());
+    for (std::size_t i = 0; i < row.size(); ++i)
+      narrow_[base + i] = static_cast<std::uint8_t>(row[i]);
+  } else {
+    wide_.insert(wide_.end(), row.begin(), row.end());
+  }
+}
+
+void Stimulus::reserve_tacts(std::size_t tacts) {
+  if (bytes_)
+    narrow_.reserve(tacts * width_);
+  else
+    wide_.reserve(tacts * width_);
+}
+
 std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string& file,
                                        const Network& net, Diagnostics& diags) {
   const auto inputs = net.inputs();
-  Stimulus stim;
-  stim.width = inputs.size();
+  Stimulus stim(inputs.size(), Stimulus::fits_bytes(net));
   const std::size_t errors_before = diags.error_count();
   const CharCodes chars(net);
   std::vector<Token> tokens;
+  std::vector<Value> row(inputs.size());
   // About one line per tact: the values grow once, not line by line.
-  if (inputs.size() > 1) stim.values.reserve(text.size() / (inputs.size() + 1) * inputs.size());
+  if (inputs.size() > 1) stim.reserve_tacts(text.size() / (inputs.size() + 1));
   std::uint32_t line_no = 0;
   std::size_t pos = 0;
   while (pos < text.size()) {
@@ -124,8 +152,10 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
     // The usual line, one character per input, without splitting it into tokens; a line that
     // does not fit is read again below, which says what is wrong with it.
     if (inputs.size() > 1 && line.size() == inputs.size() && line[0] != '#' &&
-        chars.append_row(line, stim.values))
+        chars.decode(line, row)) {
+      stim.append(row);
       continue;
+    }
     split(line, tokens);
     if (tokens.empty() || tokens[0].text[0] == '#') continue;
 
@@ -134,16 +164,17 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
                   fmt::format("'{}' is not a value of domain '{}' of input '{}'", value,
                               net.domain(inputs[input]).name(), net.name(inputs[input])));
     };
-    // One character per input (gen_stim.py's 0/1 strings).
+    // One character per input (gen_stim.py's 0/1 strings), with blanks around it, or with a
+    // character that is not a value: say which.
     if (tokens.size() == 1 && tokens[0].text.size() == inputs.size() && inputs.size() > 1) {
+      if (chars.decode(tokens[0].text, row)) {
+        stim.append(row);
+        continue;
+      }
       for (std::size_t i = 0; i < inputs.size(); ++i) {
-        const Value v = chars.code(i, tokens[0].text[i]);
-        if (v == kNoCode) {
-          bad_value(tokens[0].text.substr(i, 1), i,
-                    tokens[0].column + static_cast<std::uint32_t>(i));
-          break;
-        }
-        stim.values.push_back(v);
+        if (row[i] != kNoCode) continue;
+        bad_value(tokens[0].text.substr(i, 1), i, tokens[0].column + static_cast<std::uint32_t>(i));
+        break;
       }
       continue;
     }
@@ -152,15 +183,17 @@ std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string&
                   wrong_count(inputs.size(), tokens.size()));
       continue;
     }
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
+    bool good = true;
+    for (std::size_t i = 0; i < inputs.size() && good; ++i) {
       auto v = tokens[i].text.size() == 1 ? std::optional<Value>(chars.code(i, tokens[i].text[0]))
                                           : net.domain(inputs[i]).parse(tokens[i].text);
-      if (!v || *v == kNoCode) {
+      good = v && *v != kNoCode;
+      if (good)
+        row[i] = *v;
+      else
         bad_value(tokens[i].text, i, tokens[i].column);
-        break;
-      }
-      stim.values.push_back(*v);
     }
+    if (good) stim.append(row);
   }
   if (diags.error_count() != errors_before) return std::nullopt;
   return stim;

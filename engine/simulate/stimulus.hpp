@@ -20,11 +20,33 @@
 
 namespace mvl {
 
-struct Stimulus {
-  std::size_t width = 0;      // number of inputs
-  std::vector<Value> values;  // tacts x width, row-major
-  std::size_t tacts() const { return width == 0 ? 0 : values.size() / width; }
-  std::span<const Value> tact(std::size_t t) const { return {values.data() + t * width, width}; }
+// The values of every tact, in tact order. Stored one byte per value when every input's domain
+// has at most 256 values (a line of 0/1 then costs a byte per input, not a Value), else as Values.
+class Stimulus {
+ public:
+  explicit Stimulus(std::size_t width = 0, bool bytes = true) : width_(width), bytes_(bytes) {}
+  // Whether every input's domain fits a byte.
+  static bool fits_bytes(const Network& net);
+
+  std::size_t width() const { return width_; }
+  std::size_t tacts() const { return width_ == 0 ? 0 : size() / width_; }
+  Value value(std::size_t t, std::size_t input) const {
+    const std::size_t at = t * width_ + input;
+    return bytes_ ? narrow_[at] : wide_[at];
+  }
+  // Tact t's values, decoded into this object's buffer: valid until the next call.
+  std::span<const Value> tact(std::size_t t) const;
+  // Appends a tact (width values; each must fit a byte when bytes).
+  void append(std::span<const Value> row);
+  void reserve_tacts(std::size_t tacts);
+
+ private:
+  std::size_t size() const { return bytes_ ? narrow_.size() : wide_.size(); }
+  std::size_t width_;
+  bool bytes_;
+  std::vector<std::uint8_t> narrow_;
+  std::vector<Value> wide_;
+  mutable std::vector<Value> row_;
 };
 
 std::optional<Stimulus> parse_stimulus(std::string_view text, const std::string& file,

@@ -80,11 +80,22 @@ ParallelResult parallel_run(const Network& net, const Stimulus& stim, std::uint6
   return res;
 }
 
+// A stimulus of these values, `width` per tact.
+Stimulus stimulus_of(std::size_t width, const std::vector<Value>& values) {
+  Stimulus s(width);
+  for (std::size_t at = 0; at < values.size(); at += width)
+    s.append(std::span<const Value>(values.data() + at, width));
+  return s;
+}
+
 Stimulus random_stimulus(const Network& net, std::size_t tacts, std::mt19937_64& rng) {
-  Stimulus s;
-  s.width = net.inputs().size();
-  for (std::size_t t = 0; t < tacts; ++t)
-    for (VarId in : net.inputs()) s.values.push_back(rng() % net.domain(in).size());
+  Stimulus s(net.inputs().size(), Stimulus::fits_bytes(net));
+  std::vector<Value> row;
+  for (std::size_t t = 0; t < tacts; ++t) {
+    row.clear();
+    for (VarId in : net.inputs()) row.push_back(rng() % net.domain(in).size());
+    s.append(row);
+  }
   return s;
 }
 
@@ -281,7 +292,7 @@ TEST(ParallelEngine, BenchCounterStartsAtZero) {
       "INPUT(en)\nOUTPUT(q1)\nOUTPUT(q0)\nq0 = DFF(d0)\nq1 = DFF(d1)\nd0 = XOR(q0, en)\n"
       "c = AND(q0, en)\nd1 = XOR(q1, c)\n",
       "bench");
-  Stimulus stim{1, {1, 1, 1, 0, 1, 1}};
+  Stimulus stim = stimulus_of(1, {1, 1, 1, 0, 1, 1});
   const auto got = parallel_run(net, stim, 6, 1);
   EXPECT_EQ(got.per_stream.at(0), (std::vector<std::string>{"00", "01", "10", "11", "11", "00"}));
 }
@@ -295,7 +306,7 @@ TEST(ParallelEngine, LatchFeedbackIsSweptToAFixedPointAndHolds) {
   ASSERT_TRUE(program);
   EXPECT_TRUE(program->cyclic);
   // set, hold, hold, reset, hold, set, hold
-  Stimulus stim{2, {0, 1, 1, 1, 1, 1, 1, 0, 1, 1, 0, 1, 1, 1}};
+  Stimulus stim = stimulus_of(2, {0, 1, 1, 1, 1, 1, 1, 0, 1, 1, 0, 1, 1, 1});
   const auto want = scalar_run(net, stim, 0, 7);
   EXPECT_EQ(want, (std::vector<std::string>{"10", "10", "10", "01", "01", "10", "10"}));
   const auto got = parallel_run(net, stim, 7, 1);
@@ -310,7 +321,7 @@ TEST(ParallelEngine, RingOscillatorIsReportedNotHidden) {
   auto program = compile_parallel(net, diags);
   ASSERT_TRUE(program);
   ParallelEngine engine(net, std::move(*program));
-  Stimulus stim{1, {0, 1}};
+  Stimulus stim = stimulus_of(1, {0, 1});
   ParallelOptions options;
   options.sweep_limit = 50;
   ASSERT_TRUE(engine.load(&stim, 2, options, diags));
@@ -349,7 +360,7 @@ TEST(ParallelEngine, TooShortAStimulusIsAnError) {
   auto program = compile_parallel(net, diags);
   ASSERT_TRUE(program);
   ParallelEngine engine(net, std::move(*program));
-  Stimulus stim{1, {0, 1, 0}};
+  Stimulus stim = stimulus_of(1, {0, 1, 0});
   ParallelOptions options;
   options.streams = 2;
   EXPECT_FALSE(engine.load(&stim, 2, options, diags));

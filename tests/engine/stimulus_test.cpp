@@ -24,7 +24,12 @@ constexpr const char* kMixed =
     "node y : k3 = max(a, b)\n"
     "output y\n";
 
-std::vector<Value> all_values(const Stimulus& s) { return s.values; }
+std::vector<Value> all_values(const Stimulus& s) {
+  std::vector<Value> all;
+  for (std::size_t t = 0; t < s.tacts(); ++t)
+    for (std::size_t i = 0; i < s.width(); ++i) all.push_back(s.value(t, i));
+  return all;
+}
 
 // Parses text that must be accepted.
 Stimulus parse_ok(const Network& net, std::string_view text) {
@@ -46,7 +51,7 @@ std::string errors_of(const Network& net, std::string_view text) {
 TEST(Stimulus, OneStringPerLineAsGenStimWritesIt) {
   const Network net = test::parse_or_fail(kBits3);
   const Stimulus s = parse_ok(net, "101\n000\n111\n");
-  EXPECT_EQ(s.width, 3u);
+  EXPECT_EQ(s.width(), 3u);
   ASSERT_EQ(s.tacts(), 3u);
   EXPECT_EQ(all_values(s), (std::vector<Value>{1, 0, 1, 0, 0, 0, 1, 1, 1}));
   EXPECT_EQ(std::vector<Value>(s.tact(0).begin(), s.tact(0).end()), (std::vector<Value>{1, 0, 1}));
@@ -58,6 +63,27 @@ TEST(Stimulus, ValuesSeparatedBySpacesAndTabs) {
   const Stimulus s = parse_ok(net, "1 0 1\n  0\t1   1  \n");
   ASSERT_EQ(s.tacts(), 2u);
   EXPECT_EQ(all_values(s), (std::vector<Value>{1, 0, 1, 0, 1, 1}));
+}
+
+// A one-string line with blanks around it is still one character per input.
+TEST(Stimulus, OneStringWithBlanksAround) {
+  const Network net = test::parse_or_fail(kBits3);
+  EXPECT_EQ(all_values(parse_ok(net, "  101 \n\t011\n")), (std::vector<Value>{1, 0, 1, 0, 1, 1}));
+}
+
+// Domains of more than 256 values are stored as Values, the others as bytes: the same values.
+TEST(Stimulus, WideDomainsKeepTheirValues) {
+  const Network wide =
+      test::parse_or_fail("domain big = word(12)\ninput a : big\ninput b\noutput a\n");
+  EXPECT_FALSE(Stimulus::fits_bytes(wide));
+  const Stimulus s = parse_ok(wide, "299 1\n256 0\n");
+  EXPECT_EQ(all_values(s), (std::vector<Value>{299, 1, 256, 0}));
+  EXPECT_EQ(s.tact(1)[0], 256u);
+  const Network narrow = test::parse_or_fail(kMixed);
+  EXPECT_TRUE(Stimulus::fits_bytes(narrow));
+  // word(64) has 2^64 values: its size() is 0.
+  EXPECT_FALSE(
+      Stimulus::fits_bytes(test::parse_or_fail("domain w = word(64)\ninput a : w\noutput a\n")));
 }
 
 TEST(Stimulus, BothFormsMixInOneFile) {
@@ -178,7 +204,7 @@ TEST(Stimulus, ErrorsAlreadyInDiagnosticsDoNotCount) {
 TEST(Stimulus, NetworkWithoutInputs) {
   const Network net = test::parse_or_fail("node x = not(y)\nnode y = buf(x)\noutput x\n");
   const Stimulus s = parse_ok(net, "\n# nothing to give\n\r\n");
-  EXPECT_EQ(s.width, 0u);
+  EXPECT_EQ(s.width(), 0u);
   EXPECT_EQ(s.tacts(), 0u);
   EXPECT_TRUE(s.tact(0).empty());
   EXPECT_EQ(errors_of(net, "\n0\n"),
