@@ -18,6 +18,7 @@
 
 #include "engine/simulate/output_checksum.hpp"
 #include "engine/simulate/simulator.hpp"
+#include "support/bench_counter.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl::test {
@@ -32,20 +33,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path.string();
 }
 
-// A 3-bit counter q0 q1 q2 (q0 the least significant bit) counting the tacts with en = 1.
-constexpr const char* kCounter = R"(INPUT(en)
-OUTPUT(q0)
-OUTPUT(q1)
-OUTPUT(q2)
-q0 = DFF(d0)
-q1 = DFF(d1)
-q2 = DFF(d2)
-d0 = XOR(q0, en)
-c0 = AND(q0, en)
-d1 = XOR(q1, c0)
-c1 = AND(q1, c0)
-d2 = XOR(q2, c1)
-)";
+constexpr const char* kCounter = test::kBenchCounter;
 
 // A ring of three inverters that runs only while en = 1 (a = NAND(en, c)).
 constexpr const char* kGatedRing = R"(INPUT(en)

@@ -16,6 +16,7 @@
 #include "engine/network_builder.hpp"
 #include "engine/structure/structure.hpp"
 #include "netlists/netlist_reader.hpp"
+#include "support/bench_counter.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -73,20 +74,7 @@ VarId var(const Network& net, std::string_view name) {
   return *v;
 }
 
-// A 3-bit counter q0 q1 q2 (q0 the least significant bit) counting the tacts with en = 1.
-constexpr const char* kCounter = R"(INPUT(en)
-OUTPUT(q0)
-OUTPUT(q1)
-OUTPUT(q2)
-q0 = DFF(d0)
-q1 = DFF(d1)
-q2 = DFF(d2)
-d0 = XOR(q0, en)
-c0 = AND(q0, en)
-d1 = XOR(q1, c0)
-c1 = AND(q1, c0)
-d2 = XOR(q2, c1)
-)";
+constexpr const char* kCounter = test::kBenchCounter;
 
 TEST(Simulator, BenchDffsAreRegistersStartingAtZero) {
   const Network net = bench(kCounter);

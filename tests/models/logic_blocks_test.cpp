@@ -7,27 +7,18 @@
 
 #include "engine/block_library.hpp"
 #include "engine/network_builder.hpp"
+#include "value_system_testing.hpp"
 
 namespace mvl {
 namespace {
 
-struct OneBlock {
-  std::optional<Network> net;
-  Diagnostics diags;
-  // f(args) of the single node "y".
-  Value eval(const std::vector<Value>& args) const {
-    State s = net->first_state();
-    for (std::size_t i = 0; i < args.size(); ++i) s[i] = args[i];
-    std::vector<Value> scratch(net->max_arity() + 1);
-    return net->eval(*net->find("y"), s, scratch);
-  }
-};
+using test::OneNode;
 
 // Inputs a0..a{n-1} of the given sizes, node y of size out_k = kind[params](a0..).
-OneBlock build(const std::string& kind, std::vector<std::size_t> arg_sizes, std::size_t out_k,
-               std::vector<std::string> params = {}, std::vector<TableRow> rows = {}) {
+OneNode build(const std::string& kind, std::vector<std::size_t> arg_sizes, std::size_t out_k,
+              std::vector<std::string> params = {}, std::vector<TableRow> rows = {}) {
   NetworkBuilder b;
-  OneBlock r;
+  OneNode r;
   auto domain_of = [&](std::size_t k) {
     std::string name = "k" + std::to_string(k);
     if (auto d = b.find_domain(name)) return *d;
