@@ -1,6 +1,7 @@
 // NetworkBuilder::build: the checks every reader relies on, in this order:
-//   1. names are unique (E003);
-//   2. every argument and output names a variable (E004, E014);
+//   1. names are unique (E003; indexed as the variables were added, again only after a duplicate);
+//   2. every argument and output names a variable (E004, E014; most arguments were resolved as
+//      they were added, the others are resolved here);
 //   3. every block kind exists (E005) and takes that many arguments (E006);
 //   4. the block's factory accepts the argument and output domains and parameters (E007..E009);
 //   5. the CSR arrays of arguments and fanouts are laid out by VarId.
@@ -9,8 +10,11 @@
 
 #include "engine/resolve_block.hpp"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <array>
+#include <cstdint>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -44,9 +48,30 @@ class SharedBlocks {
   std::string key_;
 };
 
+// Makes room for `count` elements and asks the kernel for transparent huge pages under them,
+// before they are written: on a VM every fresh 4 kB page costs a fault of about 10 us, so the
+// arrays of a million gates took a third of the load in page faults, where one 2 MB page stands
+// for 512 of them. Small arrays are left alone; a partly used 2 MB page at an array's end keeps at
+// most 2 MB resident that the array does not fill.
+template <class T>
+void reserve_huge(std::vector<T>& v, std::size_t count) {
+  v.reserve(count);
+#ifdef MADV_HUGEPAGE
+  const std::size_t bytes = v.capacity() * sizeof(T);
+  if (bytes < (std::size_t{4} << 20)) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto start = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t first = (start + page - 1) & ~(page - 1),
+                       last = (start + bytes) & ~(page - 1);
+  ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+}
+
 // For every variable the nodes that read it, each once, by increasing id (registers are
-// evaluated at the tact boundary, not scheduled). Nodes are visited by increasing id, so a node
-// reading v twice does so in a row: counted, then laid out in place.
+// evaluated at the tact boundary, not scheduled), with no temporary array: a freed one would stay
+// resident. Every read is counted and laid out, begin[v] serving as v's cursor and shifted back
+// afterwards; nodes are visited by increasing id, so a node reading v twice is listed twice in a
+// row, and one pass drops the repeats.
 void lay_out_fanouts(std::span<const VarId> nodes, const std::vector<std::uint32_t>& arg_begin,
                      const std::vector<VarId>& arg_ids, std::vector<std::uint32_t>& begin,
                      std::vector<VarId>& ids) {
@@ -55,22 +80,26 @@ void lay_out_fanouts(std::span<const VarId> nodes, const std::vector<std::uint32
     return std::span<const VarId>(arg_ids.data() + arg_begin[node.index()],
                                   arg_ids.data() + arg_begin[node.index() + 1]);
   };
+  reserve_huge(begin, n + 1);
   begin.assign(n + 1, 0);
-  std::vector<std::uint32_t> last(n, UINT32_MAX);
   for (VarId node : nodes)
-    for (VarId a : args(node))
-      if (last[a.index()] != node.index()) {
-        last[a.index()] = node.index();
-        ++begin[a.index() + 1];
-      }
+    for (VarId a : args(node)) ++begin[a.index() + 1];
   for (std::size_t i = 0; i < n; ++i) begin[i + 1] += begin[i];
+  reserve_huge(ids, begin[n]);
   ids.resize(begin[n]);
-  std::vector<std::uint32_t> end(begin.begin(), begin.end() - 1);
   for (VarId node : nodes)
-    for (VarId a : args(node)) {
-      std::uint32_t& e = end[a.index()];
-      if (e == begin[a.index()] || ids[e - 1] != node) ids[e++] = node;
-    }
+    for (VarId a : args(node)) ids[begin[a.index()]++] = node;
+  for (std::size_t i = n; i > 0; --i) begin[i] = begin[i - 1];
+  begin[0] = 0;
+  std::uint32_t kept = 0;
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::uint32_t first = begin[v], end = begin[v + 1];
+    begin[v] = kept;
+    for (std::uint32_t k = first; k < end; ++k)
+      if (kept == begin[v] || ids[kept - 1] != ids[k]) ids[kept++] = ids[k];
+  }
+  begin[n] = kept;
+  ids.resize(kept);
 }
 
 }  // namespace
@@ -141,12 +170,47 @@ void NetworkBuilder::push_var(std::string name, DomainId domain, VarKind kind, c
   locs_.push_back({at.line, at.column});
   domain_.push_back(domain);
   kinds_.push_back(kind);
+  arg_begin_.push_back(static_cast<std::uint32_t>(arg_ids_.size()));
+  // The slot of a name is a cache miss in a big index: the last name is added one variable
+  // later, after its slot was fetched (push_arg finds it meanwhile).
+  while (indexed_ + 1 < names_.size()) index_next_name();
+  index_.prefetch(NameIndex::hash(names_.back()));
+}
+
+void NetworkBuilder::index_next_name() {
+  if (indexed_ >= index_room_) grow_index(std::max<std::size_t>(64, 2 * names_.size()));
+  const auto i = static_cast<std::uint32_t>(indexed_++);
+  const std::uint32_t other = index_.insert(
+      i, names_[i], [this](std::uint32_t j) -> std::string_view { return names_[j]; });
+  if (other == NameIndex::kNone) return;
+  duplicate_ = true;
+  node_twice_ = node_twice_ || (kinds_[i] == VarKind::node && kinds_[other] == VarKind::node);
+}
+
+void NetworkBuilder::grow_index(std::size_t count) {
+  index_room_ = count;
+  index_.reset(count);
+  auto name_of = [this](std::uint32_t j) -> std::string_view { return names_[j]; };
+  for (std::size_t j = 0; j < indexed_; ++j)
+    index_.insert(static_cast<std::uint32_t>(j), names_[j], name_of);
 }
 
 void NetworkBuilder::push_arg(std::string_view name, const Where& at) {
-  args_.push_back(PendingArg{static_cast<std::uint32_t>(arg_chars_.size()),
-                             static_cast<std::uint32_t>(name.size()), at});
-  arg_chars_.append(name);
+  auto id = index_.find(name, [this](std::uint32_t j) -> std::string_view { return names_[j]; });
+  if (!id && indexed_ < names_.size() && names_.back() == name)
+    id = static_cast<std::uint32_t>(names_.size() - 1);
+  if (!id) {
+    unresolved_.push_back(UnresolvedArg{static_cast<std::uint32_t>(arg_ids_.size()),
+                                        static_cast<std::uint32_t>(arg_chars_.size()),
+                                        static_cast<std::uint32_t>(name.size()), at});
+    arg_chars_.append(name);
+  }
+  push_arg(id ? VarId(*id) : VarId());
+}
+
+void NetworkBuilder::push_arg(VarId id) {
+  arg_ids_.push_back(id);
+  arg_begin_.back() = static_cast<std::uint32_t>(arg_ids_.size());
 }
 
 void NetworkBuilder::add_var(std::string name, DomainId domain, VarKind kind, EquationSpec equation,
@@ -156,9 +220,7 @@ void NetworkBuilder::add_var(std::string name, DomainId domain, VarKind kind, Eq
   if (kind != VarKind::input) {
     eq.kind = kind_id(equation.kind);
     eq.at = where(equation.loc);
-    eq.arg_begin = static_cast<std::uint32_t>(args_.size());
     for (const auto& a : equation.args) push_arg(a.name, where(a.loc));
-    eq.arg_end = static_cast<std::uint32_t>(args_.size());
   }
   if (!equation.params.empty() || !equation.rows.empty() || init) {
     eq.extra = static_cast<std::uint32_t>(extras_.size());
@@ -191,9 +253,7 @@ void NetworkBuilder::add_gate(std::string_view name, DomainId domain, std::strin
   PendingEquation eq;
   eq.kind = kind_id(kind);
   eq.at = Where{f, kind_at.line, kind_at.column};
-  eq.arg_begin = static_cast<std::uint32_t>(args_.size());
   for (const GateArg& a : args) push_arg(a.name, Where{f, a.at.line, a.at.column});
-  eq.arg_end = static_cast<std::uint32_t>(args_.size());
   if (init) {
     eq.extra = static_cast<std::uint32_t>(extras_.size());
     extras_.push_back(PendingExtra{{}, {}, std::move(init)});
@@ -205,14 +265,15 @@ void NetworkBuilder::add_output(std::string name, SourceLoc loc) {
   outputs_.push_back(PendingOutput{std::move(name), where(loc)});
 }
 
-void NetworkBuilder::reserve(std::size_t vars, std::size_t args, std::size_t arg_chars) {
-  arg_chars_.reserve(arg_chars);
-  names_.reserve(vars);
-  locs_.reserve(vars);
-  domain_.reserve(vars);
-  kinds_.reserve(vars);
-  equations_.reserve(vars);
-  args_.reserve(args);
+void NetworkBuilder::reserve(std::size_t vars, std::size_t args) {
+  reserve_huge(names_, vars);
+  reserve_huge(locs_, vars);
+  reserve_huge(domain_, vars);
+  reserve_huge(kinds_, vars);
+  reserve_huge(equations_, vars);
+  reserve_huge(arg_begin_, vars + 1);
+  reserve_huge(arg_ids_, args);
+  if (vars > index_room_) grow_index(vars);
 }
 
 Value NetworkBuilder::initial_value(std::size_t var, Diagnostics& diags) const {
@@ -239,6 +300,9 @@ void NetworkBuilder::split_drivers() {
   std::sort(several.begin(), several.end(),
             [](auto* a, auto* b) { return a->front() < b->front(); });
   const std::uint32_t resolve = kind_id(kResolveKind);
+  // An argument added so far that names a split node was resolved to its first driver.
+  const std::size_t args_before = arg_ids_.size();
+  std::unordered_map<std::uint32_t, VarId> resolution_of;
   for (const auto* list : several) {
     const std::size_t first = list->front();
     const Domain& d = *domains_[domain_[first].index()];
@@ -249,17 +313,20 @@ void NetworkBuilder::split_drivers() {
     PendingEquation eq;
     eq.kind = resolve;
     eq.at = var_at(first);
-    eq.arg_begin = static_cast<std::uint32_t>(args_.size());
     const std::string name = names_[first];
+    resolution_of.emplace(static_cast<std::uint32_t>(first),
+                          VarId(static_cast<std::uint32_t>(names_.size())));
+    push_var(name, domain_[first], VarKind::node, var_at(first));
     for (std::size_t k = 0; k < list->size(); ++k) {
       const std::size_t driver = (*list)[k];
       names_[driver] += "#" + std::to_string(k + 1);
-      push_arg(names_[driver], var_at(driver));
+      push_arg(VarId(static_cast<std::uint32_t>(driver)));
     }
-    eq.arg_end = static_cast<std::uint32_t>(args_.size());
-    push_var(name, domain_[first], VarKind::node, var_at(first));
     equations_.push_back(eq);
   }
+  for (std::size_t k = 0; k < args_before; ++k)
+    if (auto it = resolution_of.find(arg_ids_[k].index()); it != resolution_of.end())
+      arg_ids_[k] = it->second;
 }
 
 bool NetworkBuilder::index_names(NameIndex& index, Diagnostics* report, bool& node_twice) const {
@@ -290,50 +357,31 @@ bool NetworkBuilder::index_names(NameIndex& index, Diagnostics* report, bool& no
   return unique;
 }
 
-std::vector<std::uint32_t> NetworkBuilder::resolve_args(const NameIndex& index) const {
-  // A name's slot and the name in it are two cache misses in a big network: they are fetched
-  // kAhead and kAhead / 2 arguments before the comparison.
-  constexpr std::size_t kAhead = 16, kRing = 32;
-  std::array<std::size_t, kRing> hashes{};
+void NetworkBuilder::resolve_later_args() {
   auto name_of = [this](std::uint32_t i) -> std::string_view { return names_[i]; };
-  const std::size_t m = args_.size();
-  std::vector<std::uint32_t> resolved(m, NameIndex::kNone);
-  for (std::size_t i = 0; i < m + kAhead; ++i) {
-    if (i < m) {
-      hashes[i % kRing] = NameIndex::hash(arg_name(args_[i]));
-      index.prefetch(hashes[i % kRing]);
-    }
-    if (i >= kAhead / 2 && i - kAhead / 2 < m) {
-      const std::uint32_t id = index.first(hashes[(i - kAhead / 2) % kRing]);
-      if (id != NameIndex::kNone) __builtin_prefetch(&names_[id]);
-    }
-    if (i >= kAhead) {
-      const std::size_t j = i - kAhead;
-      resolved[j] =
-          index.find(arg_name(args_[j]), hashes[j % kRing], name_of).value_or(NameIndex::kNone);
-    }
-  }
-  return resolved;
+  for (const UnresolvedArg& a : unresolved_)
+    if (auto id = index_.find(arg_name(a), name_of)) arg_ids_[a.arg] = VarId(*id);
 }
 
 std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   const std::size_t errors_before = diags.error_count();
   Network net;
   // 0. A node defined several times in a domain with a resolution has several drivers.
-  // 1. Unique names; ids in order of declaration. Duplicates are rare: the names are indexed
-  //    again, reporting, only when there is one.
-  bool node_twice = false;
-  bool unique = index_names(net.by_name_, nullptr, node_twice);
-  if (node_twice) {
+  // 1. Unique names; ids in order of declaration. The names were indexed as they were added;
+  //    duplicates are rare: the names are indexed again, reporting, only when there is one.
+  while (indexed_ < names_.size()) index_next_name();
+  bool unique = !duplicate_;
+  if (node_twice_) {
     split_drivers();
-    unique = index_names(net.by_name_, nullptr, node_twice);
+    unique = index_names(index_, nullptr, node_twice_);
   }
-  if (!unique) index_names(net.by_name_, &diags, node_twice);
+  if (!unique) index_names(index_, &diags, node_twice_);
+  // 2. The arguments added before their names were defined.
+  resolve_later_args();
 
   const std::size_t n = names_.size();
   auto lookup = [&](std::string_view name) -> std::optional<std::uint32_t> {
-    return net.by_name_.find(name,
-                             [this](std::uint32_t i) -> std::string_view { return names_[i]; });
+    return index_.find(name, [this](std::uint32_t i) -> std::string_view { return names_[i]; });
   };
   // Per kind as written: the library's kind, and its id among the network's kind names.
   const std::uint32_t resolve = kind_id(kResolveKind);
@@ -350,17 +398,25 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
     }
     return net_kind[k];
   };
-  std::vector<std::uint32_t> resolved = resolve_args(net.by_name_);
   SharedBlocks shared;
   std::vector<const Domain*> arg_domains;
+  auto unresolved = unresolved_.begin();  // the first one at or after the argument at hand
 
   net.domains_ = domains_;
   net.files_ = files_;
+  reserve_huge(net.blocks_, n);
   net.blocks_.assign(n, nullptr);
+  reserve_huge(net.block_kinds_, n);
   net.block_kinds_.assign(n, 0);
-  net.arg_begin_.reserve(n + 1);
-  net.arg_begin_.push_back(0);
-  net.arg_ids_.reserve(args_.size());
+  // Sized at once: a vector that grows frees its old buffers, which glibc may keep resident.
+  const auto count = [&](VarKind k) {
+    return static_cast<std::size_t>(std::count(kinds_.begin(), kinds_.end(), k));
+  };
+  net.inputs_.reserve(count(VarKind::input));
+  reserve_huge(net.nodes_, count(VarKind::node));
+  net.registers_.reserve(count(VarKind::state));
+  net.initial_.reserve(net.registers_.capacity());
+  net.initial_given_.reserve(net.registers_.capacity());
   for (std::size_t i = 0; i < n; ++i) {
     const PendingEquation& eq = equations_[i];
     const VarKind var_kind = kinds_[i];
@@ -379,20 +435,19 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
       const Domain* out_domain = domains_[domain_[i].index()].get();
       arg_domains.clear();
       bool args_ok = true;
-      for (std::uint32_t k = eq.arg_begin; k < eq.arg_end; ++k) {
-        const PendingArg& a = args_[k];
-        const std::optional<std::uint32_t> arg =
-            resolved[k] == NameIndex::kNone ? std::nullopt : std::optional(resolved[k]);
-        if (!arg) {
-          diags.error(codes::kUndefined, source_loc(a.at),
-                      fmt::format("'{}' is used by '{}' but never defined", arg_name(a), name));
+      for (std::uint32_t k = arg_begin_[i]; k < arg_begin_[i + 1]; ++k) {
+        const VarId arg = arg_ids_[k];
+        if (!arg.valid()) {
+          while (unresolved->arg < k) ++unresolved;
+          diags.error(
+              codes::kUndefined, source_loc(unresolved->at),
+              fmt::format("'{}' is used by '{}' but never defined", arg_name(*unresolved), name));
           args_ok = false;
           continue;
         }
-        net.arg_ids_.push_back(VarId(*arg));
-        arg_domains.push_back(domains_[domain_[*arg].index()].get());
+        arg_domains.push_back(domains_[domain_[arg.index()].index()].get());
       }
-      const std::size_t arity = eq.arg_end - eq.arg_begin;
+      const std::size_t arity = arg_begin_[i + 1] - arg_begin_[i];
       net.max_arity_ = std::max(net.max_arity_, arity);
       // 3. The block kind exists and takes this many arguments.
       const BlockKind* kind = library_kind[eq.kind];
@@ -452,7 +507,6 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
                                   kind->name, name, kind->name));
       }
     }
-    net.arg_begin_.push_back(static_cast<std::uint32_t>(net.arg_ids_.size()));
   }
 
   std::vector<std::uint8_t> is_output(n, 0);
@@ -468,18 +522,21 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   }
 
   // The equations are in the network now: their memory goes back before the fanouts take some.
-  std::vector<std::uint32_t>().swap(resolved);
-  std::vector<PendingArg>().swap(args_);
+  std::vector<UnresolvedArg>().swap(unresolved_);
   std::string().swap(arg_chars_);
   std::vector<PendingEquation>().swap(equations_);
   if (diags.error_count() != errors_before) return std::nullopt;
 
-  // The per-variable arrays; the name index reads net.names_ from now on.
+  // The per-variable and argument arrays; the name index reads net.names_ from now on.
+  net.by_name_ = std::move(index_);
+  net.arg_begin_ = std::move(arg_begin_);
+  net.arg_ids_ = std::move(arg_ids_);
   net.names_ = std::move(names_);
   net.locs_ = std::move(locs_);
   net.file_runs_ = std::move(file_runs_);
   net.var_domain_ = std::move(domain_);
   net.kinds_ = std::move(kinds_);
+  reserve_huge(net.may_fail_, n);
   net.may_fail_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (net.blocks_[i] && net.blocks_[i]->may_fail()) net.may_fail_[i] = 1;

@@ -3,9 +3,10 @@
 // outputs, in any order (an equation may name a node defined later: feedback). build() resolves
 // names, checks arity and domains through the block library, and reports every problem it finds
 // with its location; readers answer questions, this builds the network (nextpnr's frontends).
-// What it keeps until build() is flat too (names, locations as file ids, argument names in one
-// buffer), and the per-variable arrays become the network's, so that a million gates load in
-// about a second.
+// What it keeps until build() is flat too (names, locations as file ids), an argument is resolved
+// to its variable id as it is added when its name is defined already (only the others keep a name
+// and a location), and the per-variable and argument arrays become the network's, so that a
+// million gates load in well under a second.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -78,9 +79,8 @@ class NetworkBuilder {
                 std::span<const GateArg> args, const std::string& file, GatePos at, GatePos kind_at,
                 std::optional<BlockParam> init = std::nullopt);
 
-  // Room for this many variables, arguments and bytes of argument names, when a reader can tell
-  // (a count of lines, the size of the text).
-  void reserve(std::size_t vars, std::size_t args, std::size_t arg_chars);
+  // Room for this many variables and arguments, when a reader can tell (a count of lines).
+  void reserve(std::size_t vars, std::size_t args);
 
   // Checks everything and builds; std::nullopt when any error was added to diags. Once: the
   // builder gives its names to the network.
@@ -92,8 +92,10 @@ class NetworkBuilder {
   struct Where {
     std::uint32_t file = 0, line = 0, column = 0;
   };
-  // An argument's name is arg_chars_[begin, begin + size).
-  struct PendingArg {
+  // An argument naming no variable yet when it was added (a name defined further on): build()
+  // resolves it. Its name is arg_chars_[begin, begin + size); its location is kept for E004.
+  struct UnresolvedArg {
+    std::uint32_t arg = 0;  // into arg_ids_
     std::uint32_t begin = 0, size = 0;
     Where at;
   };
@@ -109,19 +111,24 @@ class NetworkBuilder {
   };
   static constexpr std::uint32_t kNoExtra = UINT32_MAX;
   struct PendingEquation {
-    std::uint32_t kind = 0;                    // into kind_names_, as written
-    Where at;                                  // of the block name
-    std::uint32_t arg_begin = 0, arg_end = 0;  // into args_
-    std::uint32_t extra = kNoExtra;            // into extras_
+    std::uint32_t kind = 0;          // into kind_names_, as written
+    Where at;                        // of the block name
+    std::uint32_t extra = kNoExtra;  // into extras_
   };
   std::optional<DomainId> find_declared_domain(std::string_view name) const;
   void add_var(std::string name, DomainId domain, VarKind kind, EquationSpec equation,
                std::optional<BlockParam> init, const SourceLoc& loc);
-  // Appends a variable's name, kind, domain and location (the per-variable arrays the network
-  // takes over).
+  // Appends a variable's name (indexed with the next variable or by build()), kind, domain and
+  // location (the per-variable arrays the network takes over), with no arguments yet.
   void push_var(std::string name, DomainId domain, VarKind kind, const Where& at);
+  // Appends an argument of the last variable, resolved now when its name is defined already.
   void push_arg(std::string_view name, const Where& at);
-  std::string_view arg_name(const PendingArg& a) const {
+  void push_arg(VarId id);
+  // Adds names_[indexed_] to index_ (the first definition of a name keeps it).
+  void index_next_name();
+  // Sizes index_ for `count` names and indexes the first indexed_ names again.
+  void grow_index(std::size_t count);
+  std::string_view arg_name(const UnresolvedArg& a) const {
     return std::string_view(arg_chars_).substr(a.begin, a.size);
   }
   std::uint32_t file_id(const std::string& file);
@@ -130,14 +137,15 @@ class NetworkBuilder {
   SourceLoc source_loc(const Where& at) const { return {files_[at.file], at.line, at.column}; }
   std::uint32_t kind_id(std::string_view kind);
   // Gives each driver of a node defined several times (in one domain with a resolution) a
-  // variable NAME#k of its own, and the node the resolution of them.
+  // variable NAME#k of its own, and the node the resolution of them; the arguments that named
+  // the node name the resolution.
   void split_drivers();
-  // Step 1 of build(): indexes the names, reporting each duplicate when `report` is given; true
-  // when they are unique. node_twice: some node is defined more than once.
+  // Indexes the names again, reporting each duplicate when `report` is given; true when they are
+  // unique. node_twice: some node is defined more than once.
   bool index_names(NameIndex& index, Diagnostics* report, bool& node_twice) const;
   Value initial_value(std::size_t var, Diagnostics& diags) const;
-  // The variable every argument names (NameIndex::kNone when none), in order of args_.
-  std::vector<std::uint32_t> resolve_args(const NameIndex& index) const;
+  // Step 2 of build(): resolves the arguments added before their names were defined.
+  void resolve_later_args();
 
   const BlockLibrary& library_;
   const DomainLibrary& domain_library_;
@@ -150,8 +158,18 @@ class NetworkBuilder {
   std::vector<DomainId> domain_;
   std::vector<VarKind> kinds_;
   std::vector<PendingEquation> equations_;  // by variable; empty for inputs
-  std::vector<PendingArg> args_;
-  std::string arg_chars_;
+  // Arguments by variable, as the network keeps them: arg_begin_ has var_count() + 1 entries,
+  // and an argument's id is invalid until its name is resolved.
+  std::vector<std::uint32_t> arg_begin_{0};
+  std::vector<VarId> arg_ids_;
+  std::vector<UnresolvedArg> unresolved_;  // by increasing arg
+  std::string arg_chars_;                  // names of unresolved_
+  // The names by first definition: names_[0, indexed_) as variables are added (the last one is
+  // added with the next), in a table sized for index_room_ names; whether some name was defined
+  // twice (node_twice_: by two nodes).
+  NameIndex index_;
+  std::size_t indexed_ = 0, index_room_ = 0;
+  bool duplicate_ = false, node_twice_ = false;
   std::vector<PendingExtra> extras_;
   std::vector<std::string> files_;
   std::vector<std::string> kind_names_;

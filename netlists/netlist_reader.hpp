@@ -40,7 +40,8 @@ struct NetlistRegistrar {
 };
 
 // Reads the file and builds its network with the reader for `format` ("" = by extension).
-// A missing or unreadable file is E012, an unknown extension or format E024.
+// A missing or unreadable file is E012, an unknown extension or format E024. A regular file is
+// mapped into memory rather than copied (it must not shrink while it loads); others are read.
 std::optional<Network> load_netlist(const std::string& path, Diagnostics& diags,
                                     std::string_view format = "");
 

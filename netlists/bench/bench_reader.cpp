@@ -51,7 +51,7 @@ class BenchParser {
       : lex_(text, file, kRules), diags_(diags), errors_before_(diags.error_count()) {
     // One variable a line at most; gates of ISCAS and generated netlists have a few arguments.
     const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
-    builder_.reserve(lines, 3 * lines, text.size());
+    builder_.reserve(lines, 3 * lines);
   }
 
   bool parse() {

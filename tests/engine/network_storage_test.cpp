@@ -1,8 +1,13 @@
 // The compact storage of a Network: the flat name index, locations as file runs, register initial
 // values by register, and blocks shared between nodes of one kind and domains, which compute what
-// a block of their own computed.
+// a block of their own computed; arguments resolved as they are added or at build(), whatever the
+// order of the definitions, to the same network.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -159,6 +164,194 @@ TEST(NetworkStorage, InitialValuesByRegister) {
   EXPECT_FALSE(net->initial_given(*net->find("x")));
   EXPECT_EQ(net->initial_value(*net->find("x")), 0u);
   EXPECT_EQ(net->loc(*net->find("q2")).to_string(), "t.bench:4:1");
+}
+
+// What a network is, by name: per variable its kind, block kind, argument names in order, the
+// names of its readers and its location, so that networks whose ids differ compare.
+std::map<std::string, std::string> by_name(const Network& net) {
+  std::map<std::string, std::string> shape;
+  for (std::size_t i = 0; i < net.var_count(); ++i) {
+    const VarId v(static_cast<std::uint32_t>(i));
+    std::string s = std::to_string(static_cast<int>(net.kind(v))) + " " + net.block_kind(v) + "(";
+    if (!net.is_input(v))
+      for (VarId a : net.args(v)) s += net.name(a) + ",";
+    std::set<std::string> readers;
+    for (VarId r : net.fanout(v)) readers.insert(net.name(r));
+    s += ") read by";
+    for (const auto& r : readers) s += " " + r;
+    shape[net.name(v)] = s;
+  }
+  return shape;
+}
+
+// Line (1-based) of the definition of every net in a .bench text; inputs as INPUT(name).
+std::map<std::string, std::uint32_t> definition_lines(const std::string& text) {
+  std::map<std::string, std::uint32_t> lines;
+  std::istringstream in(text);
+  std::string line;
+  for (std::uint32_t n = 1; std::getline(in, line); ++n) {
+    if (line.rfind("INPUT(", 0) == 0)
+      lines[line.substr(6, line.find(')') - 6)] = n;
+    else if (auto eq = line.find(" = "); eq != std::string::npos)
+      lines[line.substr(0, eq)] = n;
+  }
+  return lines;
+}
+
+// Backward references (resolved as they are added, the gate just before included, which is
+// indexed only with the next one), forward references (resolved by build()), a self loop and a
+// loop of two: the file in order, reversed and interleaved gives the same network by name, and
+// every variable is at the line and column where it is defined.
+TEST(NetworkStorage, ArgumentsResolveTheSameInAnyOrder) {
+  const std::vector<std::string> gates = {
+      "g1 = NAND(a, b)", "g2 = NOT(g1)",        "g3 = AND(g2, g1, a)", "s = OR(s, g3)",
+      "p = NOT(q)",      "q = NAND(p, g2)",     "g4 = XOR(g3, g3)",    "g5 = NOR(g4, later)",
+      "later = BUF(g2)", "g6 = XNOR(g5, g5, b)"};
+  auto text_of = [&](const std::vector<std::size_t>& order) {
+    std::string text = "INPUT(a)\nINPUT(b)\n";
+    for (std::size_t i : order) text += gates[i] + "\n";
+    return text + "OUTPUT(g6)\n";
+  };
+  std::vector<std::size_t> in_order(gates.size()), reversed, interleaved;
+  for (std::size_t i = 0; i < gates.size(); ++i) in_order[i] = i;
+  reversed.assign(in_order.rbegin(), in_order.rend());
+  for (std::size_t i = 0; i < gates.size(); i += 2) interleaved.push_back(i);
+  for (std::size_t i = gates.size() - 1; i < gates.size(); i -= 2) interleaved.push_back(i);
+
+  std::map<std::string, std::string> first;
+  for (const auto* order : {&in_order, &reversed, &interleaved}) {
+    const std::string text = text_of(*order);
+    Diagnostics diags;
+    auto net = read_bench(text, "t.bench", diags);
+    ASSERT_TRUE(net) << diags.to_string() << text;
+    const auto shape = by_name(*net);
+    if (first.empty()) first = shape;
+    EXPECT_EQ(shape, first) << text;
+    for (const auto& [name, line] : definition_lines(text)) {
+      const SourceLoc loc = net->loc(*net->find(name));
+      EXPECT_EQ(loc.to_string(),
+                "t.bench:" + std::to_string(line) + ":" + (name == "a" || name == "b" ? "7" : "1"))
+          << name << "\n"
+          << text;
+    }
+  }
+  EXPECT_EQ(first.at("g3"), "1 and(g2,g1,a,) read by g4 s");
+  EXPECT_EQ(first.at("s"), "1 or(s,g3,) read by s");
+  EXPECT_EQ(first.at("p"), "1 not(q,) read by q");
+  EXPECT_EQ(first.at("g4"), "1 xor(g3,g3,) read by g5");
+  EXPECT_EQ(first.at("g2"), "1 not(g1,) read by g3 later q");
+  EXPECT_EQ(first.at("a"), "0 () read by g1 g3");
+}
+
+// Arguments never defined are reported at their own line and column, in order, between
+// arguments resolved as they were added and one resolved by build().
+TEST(NetworkStorage, UndefinedArgumentsKeepTheirLocations) {
+  const std::string text =
+      "INPUT(a)\n"
+      "x = AND(a, later, nowhere, a)\n"
+      "later = NOT(a)\n"
+      "y = OR(x,   gone)\n"
+      "  z = NAND(nowhere, y)\n";
+  Diagnostics diags;
+  EXPECT_FALSE(read_bench(text, "t.bench", diags));
+  EXPECT_EQ(diags.to_string(),
+            "t.bench:2:19: error[E004]: 'nowhere' is used by 'x' but never defined\n"
+            "t.bench:4:13: error[E004]: 'gone' is used by 'y' but never defined\n"
+            "t.bench:5:12: error[E004]: 'nowhere' is used by 'z' but never defined\n");
+}
+
+// bus = {0, 1, Z}, where a second definition is a second driver.
+std::shared_ptr<EnumDomain> bus_domain() {
+  std::string why;
+  auto d = make_enum_domain("bus3", {"0", "1", "Z"}, &why);
+  const auto C = TableResolution::kConflict;
+  d->set_resolution(std::make_shared<TableResolution>(
+      3, 2, std::vector<std::uint16_t>{0, C, 0, C, 1, 1, 0, 1, 2}));
+  return d;
+}
+
+// A node defined twice becomes the resolution of drivers bus#1 and bus#2: the readers added
+// before the first definition (resolved by build()), between the two (resolved to the first
+// driver as they were added) and after it all read the resolution.
+TEST(NetworkStorage, ReadersOfANodeWithTwoDriversReadItsResolution) {
+  NetworkBuilder b;
+  Diagnostics diags;
+  const DomainId bus = b.add_domain(bus_domain(), {}, diags);
+  for (const char* in : {"a", "en1", "en2"}) b.add_input(in, b.bit_domain(), {});
+  auto reader = [&](const char* name) {
+    EquationSpec e;
+    e.kind = "table";
+    e.args = {{"bus", {}}};
+    e.rows = {{{"0", "0"}, {}}, {{"1", "1"}, {}}, {{"Z", "0"}, {}}};
+    b.add_node(name, b.bit_domain(), std::move(e), {});
+  };
+  auto driver = [&](const char* en, std::uint32_t line) {
+    EquationSpec e;
+    e.kind = "table";
+    e.args = {{"a", {}}, {en, {}}};
+    e.rows = {{{"-", "0", "Z"}, {}}, {{"0", "1", "0"}, {}}, {{"1", "1", "1"}, {}}};
+    b.add_node("bus", bus, std::move(e), {"t.mvl", line, 1});
+  };
+  reader("before");
+  driver("en1", 5);
+  reader("between");
+  driver("en2", 6);
+  reader("after");
+  auto net = b.build(diags);
+  ASSERT_TRUE(net) << diags.to_string();
+  const VarId resolved = *net->find("bus"), d1 = *net->find("bus#1"), d2 = *net->find("bus#2");
+  EXPECT_EQ(net->block_kind(resolved), "resolve");
+  EXPECT_EQ(std::vector<VarId>(net->args(resolved).begin(), net->args(resolved).end()),
+            (std::vector<VarId>{d1, d2}));
+  EXPECT_EQ(net->loc(resolved).to_string(), "t.mvl:5:1");
+  for (const char* r : {"before", "between", "after"}) {
+    auto args = net->args(*net->find(r));
+    ASSERT_EQ(args.size(), 1u) << r;
+    EXPECT_EQ(args[0], resolved) << r;
+  }
+  EXPECT_EQ(net->fanout(d1).size(), 1u);
+  EXPECT_EQ(net->fanout(resolved).size(), 3u);
+  // The resolution is what the readers see: en1 drives a = 1, en2 is off (Z).
+  State s = net->first_state();
+  s[net->find("a")->index()] = 1;
+  s[net->find("en1")->index()] = 1;
+  std::vector<Value> scratch(net->max_arity());
+  s[d1.index()] = net->eval(d1, s, scratch);
+  s[d2.index()] = net->eval(d2, s, scratch);
+  s[resolved.index()] = net->eval(resolved, s, scratch);
+  EXPECT_EQ(net->format(resolved, s[resolved.index()]), "1");
+  EXPECT_EQ(net->eval(*net->find("between"), s, scratch), 1u);
+}
+
+// Without reserve() the index grows as names come; reserve() after some names, smaller or larger
+// than what comes, keeps them: every name is found, every argument resolved.
+TEST(NetworkStorage, NameIndexGrowsAsNamesCome) {
+  for (std::size_t reserve_at : {std::size_t{0}, std::size_t{10}, std::size_t{3000}}) {
+    NetworkBuilder b;
+    const std::size_t count = 5000;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (reserve_at != 0 && i == reserve_at) b.reserve(reserve_at == 10 ? 100 : 6000, 0);
+      if (i < 2) {
+        b.add_input("v" + std::to_string(i), b.bit_domain(), {});
+        continue;
+      }
+      b.add_node("v" + std::to_string(i), b.bit_domain(),
+                 eq("and", {"v" + std::to_string(i - 1), "v" + std::to_string(i / 2)}), {});
+    }
+    Diagnostics diags;
+    auto net = b.build(diags);
+    ASSERT_TRUE(net) << diags.to_string();
+    for (std::size_t i = 0; i < count; ++i) {
+      const auto v = net->find("v" + std::to_string(i));
+      ASSERT_TRUE(v) << i;
+      EXPECT_EQ(v->index(), i);
+      if (i >= 2) {
+        EXPECT_EQ(net->name(net->args(*v)[0]), "v" + std::to_string(i - 1));
+        EXPECT_EQ(net->name(net->args(*v)[1]), "v" + std::to_string(i / 2));
+      }
+    }
+    EXPECT_FALSE(net->find("v5000"));
+  }
 }
 
 }  // namespace

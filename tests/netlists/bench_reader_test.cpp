@@ -1,15 +1,20 @@
 // The ISCAS .bench reader (netlists/FORMAT.md, "ISCAS .bench"): gate keywords in any case, ISCAS
 // net names, comments, blank lines and CR LF, combinational feedback, the ISCAS-85 files c17 and
-// c432 and the ISCAS-89 s27 (DFF: a register, next state buf(d), starting at 0), and every error
-// path with its exact message.
+// c432 and the ISCAS-89 s27 (DFF: a register, next state buf(d), starting at 0), every error
+// path with its exact message, and load_netlist on a mapped file, a pipe, an empty file and a
+// directory.
 #include "netlists/bench/bench_reader.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "netlists/netlist_reader.hpp"
@@ -305,6 +310,81 @@ TEST(BenchReader, IscasS27WithItsThreeDffs) {
   EXPECT_EQ(names(*net, net->fanout(var(*net, "G5"))), (std::vector<std::string>{"G11"}));
   EXPECT_EQ(names(*net, net->fanout(var(*net, "G7"))), (std::vector<std::string>{"G12"}));
   EXPECT_TRUE(net->fanout(var(*net, "G13")).empty());  // read by the register G7 only
+}
+
+// A scratch directory of its own, removed with its scope.
+struct ScratchDir {
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("mvlsim-bench-load-" + std::to_string(::getpid()));
+  ScratchDir() { std::filesystem::create_directories(path); }
+  ~ScratchDir() { std::filesystem::remove_all(path); }
+  std::string file(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name, std::ios::binary) << text;
+    return (path / name).string();
+  }
+};
+
+// A chain of `gates` NOT gates, over 100 kB of text: more than one read of the pipe fallback.
+std::string chain_text(std::size_t gates) {
+  std::string text = "INPUT(n0)\n";
+  for (std::size_t i = 1; i <= gates; ++i)
+    text += "n" + std::to_string(i) + " = NOT(n" + std::to_string(i - 1) + ")\n";
+  return text + "OUTPUT(n" + std::to_string(gates) + ")\n";
+}
+
+// load_netlist maps a regular file and reads a named pipe: the same network, and the same
+// file:line:column in a diagnostic on the last line, either way.
+TEST(BenchReader, LoadsAMappedFileAndAPipeAlike) {
+  const ScratchDir dir;
+  const std::string good = chain_text(8000), bad = good + "oops = NOT(n8000\n";
+  ASSERT_GT(good.size(), 100000u);
+  auto through_pipe = [&](const std::string& text, Diagnostics& diags) {
+    const std::string fifo = (dir.path / "pipe.bench").string();
+    std::filesystem::remove(fifo);
+    EXPECT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << text; });
+    auto net = load_netlist(fifo, diags);
+    writer.join();
+    std::filesystem::remove(fifo);  // the next dir.file writes a regular file there
+    return net;
+  };
+  for (const std::string* text : {&good, &bad}) {
+    Diagnostics from_file, from_pipe;
+    auto a = load_netlist(dir.file("pipe.bench", *text), from_file);
+    auto b = through_pipe(*text, from_pipe);
+    ASSERT_EQ(a.has_value(), text == &good) << from_file.to_string();
+    ASSERT_EQ(b.has_value(), text == &good) << from_pipe.to_string();
+    const std::string where = (dir.path / "pipe.bench").string();
+    if (text == &bad) {
+      EXPECT_EQ(from_file.to_string(),
+                where +
+                    ":8003:17: error[E001]: expected ',' or ')' after a net name, found end "
+                    "of line\n");
+      EXPECT_EQ(from_pipe.to_string(), from_file.to_string());
+      continue;
+    }
+    ASSERT_EQ(a->var_count(), 8001u);
+    ASSERT_EQ(b->var_count(), 8001u);
+    for (const char* name : {"n0", "n1", "n4096", "n8000"}) {
+      EXPECT_EQ(a->loc(var(*a, name)).to_string(), b->loc(var(*b, name)).to_string());
+      EXPECT_EQ(names(*a, a->fanout(var(*a, name))), names(*b, b->fanout(var(*b, name))));
+    }
+    EXPECT_EQ(a->loc(var(*a, "n8000")).to_string(), where + ":8001:1");
+    EXPECT_EQ(names(*a, a->args(var(*a, "n4096"))), (std::vector<std::string>{"n4095"}));
+  }
+}
+
+TEST(BenchReader, LoadsAnEmptyFileAndRefusesADirectory) {
+  const ScratchDir dir;
+  Diagnostics empty;
+  auto net = load_netlist(dir.file("empty.bench", ""), empty);
+  ASSERT_TRUE(net) << empty.to_string();
+  EXPECT_EQ(net->var_count(), 0u);
+  Diagnostics directory;
+  std::filesystem::create_directories(dir.path / "d.bench");
+  EXPECT_FALSE(load_netlist((dir.path / "d.bench").string(), directory));
+  EXPECT_EQ(directory.to_string(), (dir.path / "d.bench").string() +
+                                       ": error[E012]: cannot read netlist: Is a directory\n");
 }
 
 }  // namespace
