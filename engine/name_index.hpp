@@ -1,6 +1,6 @@
 #pragma once
 // A set of names by 32-bit id, the names kept by the caller: one flat open-addressing table of ids
-// (linear probing, at most half full), so indexing a million names costs 8 bytes each and one
+// (linear probing, at most 0.7 full), so indexing a million names costs 6 to 11 bytes each and one
 // allocation, where a hash map of strings costs a heap node and a copy of the name per entry.
 #include <cstdint>
 #include <functional>
@@ -14,10 +14,12 @@ class NameIndex {
  public:
   static constexpr std::uint32_t kNone = UINT32_MAX;
 
-  // Empties the index and sizes it for `count` names.
+  // Empties the index and sizes it for `count` names: the smallest power of two at most 0.7 full
+  // (between 0.35 and 0.7 full), where "at most half full" took twice the room for a count just
+  // past a power of two.
   void reset(std::size_t count) {
     std::size_t size = 16;
-    while (size < 2 * count) size *= 2;
+    while (10 * count > 7 * size) size *= 2;
     slots_.assign(size, kNone);
     mask_ = size - 1;
   }

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/name_index.hpp"
 #include "engine/network_builder.hpp"
 #include "netlists/bench/bench_reader.hpp"
 
@@ -39,6 +41,28 @@ Network generated(std::size_t nodes) {
   auto net = b.build(diags);
   EXPECT_TRUE(net) << diags.to_string();
   return std::move(*net);
+}
+
+// Filled to the count it was sized for, at the counts where the table size doubles (at most 0.7
+// full: 11 names fit 16 slots, 12 take 32), the index finds every name, no other, and keeps the
+// first id of a name added twice.
+TEST(NetworkStorage, NameIndexFilledToItsSize) {
+  for (std::size_t count : {0, 1, 11, 12, 22, 23, 716, 717, 1433, 1434, 91750, 91751}) {
+    std::vector<std::string> names(count);
+    for (std::size_t i = 0; i < count; ++i) names[i] = "w" + std::to_string(i * 7);
+    auto name_of = [&](std::uint32_t i) -> std::string_view { return names[i]; };
+    NameIndex index;
+    index.reset(count);
+    for (std::size_t i = 0; i < count; ++i)
+      ASSERT_EQ(index.insert(static_cast<std::uint32_t>(i), names[i], name_of), NameIndex::kNone);
+    for (std::size_t i = 0; i < count; ++i) {
+      EXPECT_EQ(index.find(names[i], name_of), std::optional<std::uint32_t>(i)) << count;
+      EXPECT_FALSE(index.find("w" + std::to_string(i * 7 + 1), name_of)) << count;
+    }
+    if (count > 0) {
+      EXPECT_EQ(index.insert(0, names[count - 1], name_of), count - 1);
+    }
+  }
 }
 
 TEST(NetworkStorage, NameIndexFindsEveryNameAndNoOther) {
