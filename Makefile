@@ -91,7 +91,7 @@ bench:
 	python3 bench/compare_engines.py --mvlsim $(BUILD_RELEASE)/bin/mvlsim $(BENCH_ARGS)
 
 # Generated netlists of 10^3 to 10^7 gates (bench/bench_scale.py): load time, bytes per gate,
-# vectors/s; writes bench/results-scale.md. Slow (the 10^7 netlist is about 250 MB of text).
+# vectors/s; writes bench/results-scale.md. Slow (the 10^7 netlist is about 330 MB of text).
 BENCH_SCALE_ARGS ?=
 bench-scale:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
