@@ -22,16 +22,10 @@ import statistics
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_engines import version_of  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def output_of(cmd):
-    """The first line a command prints, "?" when it prints nothing or cannot run."""
-    try:
-        r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        return r.stdout.strip().splitlines()[0] if r.stdout.strip() else "?"
-    except OSError:
-        return "?"
 
 
 def cpu_model():
@@ -118,9 +112,9 @@ def main():
              "transparent huge pages: %s" % (platform.platform(), os.cpu_count() or 0, cpu_model(),
                                             load_start, load_end, huge_pages()),
              "- mvlsim: source %s; %s (%s)" % (
-                 output_of(["git", "-C", ROOT, "describe", "--always", "--dirty"]),
+                 version_of(["git", "-C", ROOT, "describe", "--always", "--dirty"]),
                  os.path.relpath(a.scale_load, ROOT), build_type(a.scale_load)),
-             "- g++: %s" % output_of(["g++", "--version"]),
+             "- g++: %s" % version_of(["g++", "--version"]),
              "- command (in %s): `%s`" % (ROOT, shlex.join([os.path.relpath(sys.argv[0], ROOT)]
                                                            + sys.argv[1:])),
              "",
