@@ -6,6 +6,7 @@
 #include "engine/iterate/iterator.hpp"
 #include "engine/network_builder.hpp"
 #include "engine/simulate/simulator.hpp"
+#include "support/strict_bus.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -21,15 +22,7 @@ Value value(const Network& net, const IterationResult& r, const std::string& nam
   return r.state[net.find(name)->index()];
 }
 
-// A strict tri-state bus {0, 1, Z}: Z is the identity, equal values stay, 0 with 1 conflicts.
-std::shared_ptr<EnumDomain> strict_bus() {
-  std::string why;
-  auto d = make_enum_domain("bus3", {"0", "1", "Z"}, &why);
-  const auto C = TableResolution::kConflict;
-  d->set_resolution(std::make_shared<TableResolution>(
-      3, 2, std::vector<std::uint16_t>{0, C, 0, C, 1, 1, 0, 1, 2}));
-  return d;
-}
+using test::strict_bus;
 
 // bus = en1 ? a : Z and bus = en2 ? b : Z, as two truth tables driving one node.
 Network two_drivers() {

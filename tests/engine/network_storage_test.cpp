@@ -15,6 +15,7 @@
 #include "engine/name_index.hpp"
 #include "engine/network_builder.hpp"
 #include "netlists/bench/bench_reader.hpp"
+#include "support/strict_bus.hpp"
 
 namespace mvl {
 namespace {
@@ -284,15 +285,7 @@ TEST(NetworkStorage, UndefinedArgumentsKeepTheirLocations) {
             "t.bench:5:12: error[E004]: 'nowhere' is used by 'z' but never defined\n");
 }
 
-// bus = {0, 1, Z}, where a second definition is a second driver.
-std::shared_ptr<EnumDomain> bus_domain() {
-  std::string why;
-  auto d = make_enum_domain("bus3", {"0", "1", "Z"}, &why);
-  const auto C = TableResolution::kConflict;
-  d->set_resolution(std::make_shared<TableResolution>(
-      3, 2, std::vector<std::uint16_t>{0, C, 0, C, 1, 1, 0, 1, 2}));
-  return d;
-}
+using test::strict_bus;
 
 // A node defined twice becomes the resolution of drivers bus#1 and bus#2: the readers added
 // before the first definition (resolved by build()), between the two (resolved to the first
@@ -300,7 +293,7 @@ std::shared_ptr<EnumDomain> bus_domain() {
 TEST(NetworkStorage, ReadersOfANodeWithTwoDriversReadItsResolution) {
   NetworkBuilder b;
   Diagnostics diags;
-  const DomainId bus = b.add_domain(bus_domain(), {}, diags);
+  const DomainId bus = b.add_domain(strict_bus(), {}, diags);
   for (const char* in : {"a", "en1", "en2"}) b.add_input(in, b.bit_domain(), {});
   auto reader = [&](const char* name) {
     EquationSpec e;
