@@ -95,10 +95,11 @@ void LevelizedRun::build_sweep() {
   changed_flags_.assign(net_.var_count(), 0);
 }
 
-// Dense costs about a third of a sparse event per node (bench: make bench, c7552 and s1196), so it
-// pays once a third of the nodes are pending. The first run evaluates everything anyway. A
-// changed node (possible through Iterator::run) would have its flag overwritten before its
-// readers see it, so such a run stays sparse.
+// A dense node costs 20 to 30 instructions and no mispredicted branch, a sparse event 45 to 60
+// and several (callgrind on the ISCAS circuits), so dense pays once about a third of the nodes are
+// pending; thresholds of 0.2 and 0.5 were no faster on s1196, s5378, s13207, s38584 and c1908.
+// The first run evaluates everything anyway. A changed node (possible through Iterator::run)
+// would have its flag overwritten before its readers see it, so such a run stays sparse.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (changed == nullptr) return options_.sweep != SweepForm::sparse;
   if (options_.sweep == SweepForm::sparse) return false;
