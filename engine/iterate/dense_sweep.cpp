@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "engine/compiled/bool_folds.hpp"
+
 namespace mvl {
 
 namespace {
@@ -24,21 +26,6 @@ bool has_fixed_loop(Op op, std::size_t arity) {
     default:
       return false;
   }
-}
-
-// kArity 0: the arity n is known at run time only.
-template <Op kOp, unsigned kArity>
-[[gnu::always_inline]] inline Value combine(const Value* state, const std::uint32_t* a,
-                                            std::uint32_t n) {
-  Value x = state[a[0]];
-  for (unsigned i = 1; i < (kArity != 0 ? kArity : n); ++i) {
-    if constexpr (kOp == Op::b_and || kOp == Op::b_nand) x &= state[a[i]];
-    if constexpr (kOp == Op::b_or || kOp == Op::b_nor) x |= state[a[i]];
-    if constexpr (kOp == Op::b_xor || kOp == Op::b_xnor) x ^= state[a[i]];
-  }
-  if constexpr (kOp == Op::b_inv || kOp == Op::b_nand || kOp == Op::b_nor || kOp == Op::b_xnor)
-    x ^= 1;
-  return x;
 }
 
 }  // namespace
@@ -69,7 +56,7 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
 // Per node: evaluate, and commit only what a pending node changed. Branch-free, so a run costs
 // the same whatever its values are. Everything the loop reads is in locals: its byte stores may
 // alias anything, and would make the compiler reload members per node.
-template <Op kOp, unsigned kArity, bool kAll>
+template <class Fold, Value kFlip, unsigned kArity, bool kAll>
 std::uint64_t DenseSweep::fixed(const Run& run, Tact& t) const {
   Value* const state = t.state;
   std::uint8_t* const changed = t.changed;
@@ -80,7 +67,9 @@ std::uint64_t DenseSweep::fixed(const Run& run, Tact& t) const {
   std::uint64_t evaluations = 0;
   const std::uint32_t* a = args_.data() + run.arg_begin;
   for (std::uint32_t p = run.begin; p < end; ++p, a += n) {
-    const Value x = combine<kOp, kArity>(state, a, n);
+    Value x = Fold::kUnit;
+    for (unsigned i = 0; i < n; ++i) x = Fold::apply(x, state[a[i]]);
+    x ^= kFlip;
     std::uint32_t pending = 1;
     if constexpr (!kAll) {
       pending = changed[a[0]];
@@ -119,40 +108,41 @@ std::uint64_t DenseSweep::generic(const Run& run, Tact& t) const {
   return evaluations;
 }
 
-template <Op kOp, bool kAll>
+template <class Fold, Value kFlip, bool kAll>
 DenseSweep::Kernel DenseSweep::by_arity(std::uint32_t arity) {
   switch (arity) {
+    case 1:
+      return &DenseSweep::fixed<Fold, kFlip, 1, kAll>;
     case 2:
-      return &DenseSweep::fixed<kOp, 2, kAll>;
+      return &DenseSweep::fixed<Fold, kFlip, 2, kAll>;
     case 3:
-      return &DenseSweep::fixed<kOp, 3, kAll>;
+      return &DenseSweep::fixed<Fold, kFlip, 3, kAll>;
     case 4:
-      return &DenseSweep::fixed<kOp, 4, kAll>;
+      return &DenseSweep::fixed<Fold, kFlip, 4, kAll>;
     default:
-      return &DenseSweep::fixed<kOp, 0, kAll>;
+      return &DenseSweep::fixed<Fold, kFlip, 0, kAll>;
   }
 }
 
+// buf and inv are the one-argument and and nand.
 template <bool kAll>
 DenseSweep::Kernel DenseSweep::kernel_for(const Run& run) {
   if (run.by_program) return &DenseSweep::generic<kAll>;
   switch (run.op) {
     case Op::b_buf:
-      return &DenseSweep::fixed<Op::b_buf, 1, kAll>;
-    case Op::b_inv:
-      return &DenseSweep::fixed<Op::b_inv, 1, kAll>;
     case Op::b_and:
-      return by_arity<Op::b_and, kAll>(run.arity);
+      return by_arity<AndFold, 0, kAll>(run.arity);
+    case Op::b_inv:
     case Op::b_nand:
-      return by_arity<Op::b_nand, kAll>(run.arity);
+      return by_arity<AndFold, 1, kAll>(run.arity);
     case Op::b_or:
-      return by_arity<Op::b_or, kAll>(run.arity);
+      return by_arity<OrFold, 0, kAll>(run.arity);
     case Op::b_nor:
-      return by_arity<Op::b_nor, kAll>(run.arity);
+      return by_arity<OrFold, 1, kAll>(run.arity);
     case Op::b_xor:
-      return by_arity<Op::b_xor, kAll>(run.arity);
+      return by_arity<XorFold, 0, kAll>(run.arity);
     case Op::b_xnor:
-      return by_arity<Op::b_xnor, kAll>(run.arity);
+      return by_arity<XorFold, 1, kAll>(run.arity);
     default:
       return &DenseSweep::generic<kAll>;
   }

@@ -51,12 +51,12 @@ class DenseSweep {
     std::uint32_t arg_begin;    // into args_: arity entries per position (fixed loops only)
     Kernel kernel, all_kernel;  // a tact with some nodes pending, a tact with all
   };
-  // kArity 0: the run's arity, known at run time only.
-  template <Op kOp, unsigned kArity, bool kAll>
+  // A Boolean gate (compiled/bool_folds.hpp) of arity kArity, 0: the run's, known at run time.
+  template <class Fold, Value kFlip, unsigned kArity, bool kAll>
   std::uint64_t fixed(const Run& run, Tact& t) const;
   template <bool kAll>
   std::uint64_t generic(const Run& run, Tact& t) const;
-  template <Op kOp, bool kAll>
+  template <class Fold, Value kFlip, bool kAll>
   static Kernel by_arity(std::uint32_t arity);
   template <bool kAll>
   static Kernel kernel_for(const Run& run);

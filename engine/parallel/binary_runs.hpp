@@ -4,22 +4,10 @@
 // loads the compiler unrolls, L words per slot (plane 0 only). Used by parallel_engine.cpp.
 #include <cstdint>
 
+#include "engine/compiled/bool_folds.hpp"
 #include "engine/parallel/parallel_program.hpp"
 
 namespace mvl::parallel_detail {
-
-struct AndWords {
-  static constexpr std::uint64_t kUnit = ~std::uint64_t{0};
-  static std::uint64_t apply(std::uint64_t a, std::uint64_t b) { return a & b; }
-};
-struct OrWords {
-  static constexpr std::uint64_t kUnit = 0;
-  static std::uint64_t apply(std::uint64_t a, std::uint64_t b) { return a | b; }
-};
-struct XorWords {
-  static constexpr std::uint64_t kUnit = 0;
-  static std::uint64_t apply(std::uint64_t a, std::uint64_t b) { return a ^ b; }
-};
 
 // `count` instructions of arity N (N == 0: `arity`, any number); the result is complemented
 // by `flip` (nand, nor, xnor, inv). The whole result is computed before it is stored, so the
@@ -66,24 +54,24 @@ void sweep_runs(const ParallelProgram& p, std::uint64_t* s) {
   for (const WordRun& r : p.runs) {
     switch (r.op) {
       case WordOp::and_:
-        run_family<L, AndWords>(r, args, s, 0);
+        run_family<L, AndFold>(r, args, s, 0);
         break;
       case WordOp::nand:
-        run_family<L, AndWords>(r, args, s, kOnes);
+        run_family<L, AndFold>(r, args, s, kOnes);
         break;
       case WordOp::or_:
-        run_family<L, OrWords>(r, args, s, 0);
+        run_family<L, OrFold>(r, args, s, 0);
         break;
       case WordOp::nor:
-        run_family<L, OrWords>(r, args, s, kOnes);
+        run_family<L, OrFold>(r, args, s, kOnes);
         break;
       case WordOp::buf:
       case WordOp::xor_:
-        run_family<L, XorWords>(r, args, s, 0);
+        run_family<L, XorFold>(r, args, s, 0);
         break;
       case WordOp::inv:
       case WordOp::xnor:
-        run_family<L, XorWords>(r, args, s, kOnes);
+        run_family<L, XorFold>(r, args, s, kOnes);
         break;
       default:  // four-state operations: never in a binary program
         break;
