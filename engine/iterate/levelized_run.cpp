@@ -96,10 +96,10 @@ void LevelizedRun::build_sweep() {
 }
 
 // A dense node costs 20 to 30 instructions and no mispredicted branch, a sparse event 45 to 60
-// and several (callgrind on the ISCAS circuits), so dense pays once about a third of the nodes are
-// pending; thresholds of 0.2 and 0.5 were no faster on s1196, s5378, s13207, s38584 and c1908.
-// The first run evaluates everything anyway. A changed node (possible through Iterator::run)
-// would have its flag overwritten before its readers see it, so such a run stays sparse.
+// and several (callgrind on the ISCAS circuits, bench/compare_engines.py --callgrind), so dense
+// pays once about a third of the nodes are pending. The first run evaluates everything anyway. A
+// changed node (possible through Iterator::run) would have its flag overwritten before its readers
+// see it, so such a run stays sparse.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (changed == nullptr) return options_.sweep != SweepForm::sparse;
   if (options_.sweep == SweepForm::sparse) return false;

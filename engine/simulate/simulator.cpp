@@ -127,13 +127,7 @@ bool Simulator::clock() {
   }
   if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
-  Value* const state = last_.state.data();
-  for (std::size_t i = 0; i < regs.size(); ++i) {
-    Value& slot = state[regs[i].index()];
-    if (slot == next[i]) continue;
-    slot = next[i];
-    changed_.push_back(regs[i]);
-  }
+  for (std::size_t i = 0; i < regs.size(); ++i) set_register(regs[i], next[i]);
   return true;
 }
 
