@@ -53,9 +53,11 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
   }
 }
 
-// Per node: evaluate, and commit only what a pending node changed. Branch-free, so a run costs
-// the same whatever its values are. Everything the loop reads is in locals: its byte stores may
-// alias anything, and would make the compiler reload members per node.
+// Per node: evaluate and commit. Branch-free, so a run costs the same whatever its values are:
+// committing only what changed (a conditional store) compiled to a branch that the values decide,
+// mispredicted for about every other node (c7552: 228 ms before, 87 ms after, perf stat).
+// Everything the loop reads is in locals: its byte stores may alias anything, and would make the
+// compiler reload members per node.
 template <class Fold, Value kFlip, unsigned kArity, bool kAll>
 std::uint64_t DenseSweep::fixed(const Run& run, Tact& t) const {
   Value* const state = t.state;
@@ -76,9 +78,8 @@ std::uint64_t DenseSweep::fixed(const Run& run, Tact& t) const {
       for (unsigned i = 1; i < n; ++i) pending |= changed[a[i]];
     }
     const std::uint32_t v = out[p];
-    const Value old = state[v];
-    const std::uint32_t c = static_cast<std::uint32_t>(x != old) & pending;
-    state[v] = c != 0 ? x : old;
+    const std::uint32_t c = static_cast<std::uint32_t>(x != state[v]);
+    state[v] = x;
     changed[v] = static_cast<std::uint8_t>(c);
     changes[v] = c;
     evaluations += pending;
@@ -97,9 +98,8 @@ std::uint64_t DenseSweep::generic(const Run& run, Tact& t) const {
       pending = 0;
       for (VarId a : net_.args(VarId(v))) pending |= t.changed[a.index()];
     }
-    const Value old = t.state[v];
-    const Value x = pending != 0 ? prog_.eval(v, t.state, t.scratch) : old;
-    const std::uint32_t c = static_cast<std::uint32_t>(x != old);
+    const Value x = prog_.eval(v, t.state, t.scratch);
+    const std::uint32_t c = static_cast<std::uint32_t>(x != t.state[v]);
     t.state[v] = x;
     t.changed[v] = static_cast<std::uint8_t>(c);
     t.changes[v] = c;

@@ -3,10 +3,10 @@
 // the tact at once, for tacts where most nodes are pending anyway. A sparse sweep pays per event
 // for the branches it cannot predict: which node is next, which operation it has, whether its
 // value changed. Here every node is evaluated, in runs of one rank, operation and arity, each a
-// loop without those branches; a node's pending flag (one of its arguments changed in this tact,
-// or every node is pending) masks what it commits. So a node that is not pending keeps its value
-// and counts no evaluation, and the result (state, change counts, evaluations, steps) is the
-// sparse sweep's exactly; only the work differs.
+// loop without those branches. A node that is not pending (none of its arguments changed in this
+// tact) recomputes the value it has, since the start solved the system; so every node commits what
+// it computes, and its pending flag only decides whether it counts an evaluation. The result
+// (state, change counts, evaluations, steps) is the sparse sweep's exactly; only the work differs.
 //
 // The nodes come in the sweep's order (by rank, and within a rank by operation and arity).
 #include <cstdint>

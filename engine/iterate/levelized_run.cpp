@@ -95,17 +95,18 @@ void LevelizedRun::build_sweep() {
   changed_flags_.assign(net_.var_count(), 0);
 }
 
-// A dense node costs 20 to 30 instructions and no mispredicted branch, a sparse event 45 to 60
-// and several (callgrind on the ISCAS circuits, bench/compare_engines.py --callgrind), so dense
-// pays once about a third of the nodes are pending. The first run evaluates everything anyway. A
-// changed node (possible through Iterator::run) would have its flag overwritten before its readers
-// see it, so such a run stays sparse.
+// A dense node costs about 22 instructions and no mispredicted branch, a sparse event 45 to 60
+// and several, so dense pays once about a fifth of the nodes are pending. Measured (perf stat,
+// whole runs of the ISCAS sequential circuits, ms, with a third / a fifth / an eighth): s5378
+// 89 / 55 / 55, s38584 473 / 388 / 327, s13207 106 / 104 / 108, s15850 108 / 109 / 126. The first
+// run evaluates everything anyway. A changed node (possible through Iterator::run) would have its
+// flag overwritten before its readers see it, so such a run stays sparse.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (changed == nullptr) return options_.sweep != SweepForm::sparse;
   if (options_.sweep == SweepForm::sparse) return false;
   for (VarId v : *changed)
     if (net_.is_node(v)) return false;
-  return options_.sweep == SweepForm::dense || last_evaluations_ * 3 >= node_at_.size();
+  return options_.sweep == SweepForm::dense || last_evaluations_ * 5 >= node_at_.size();
 }
 
 void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
