@@ -8,6 +8,10 @@
 // it computes, and its pending flag only decides whether it counts an evaluation. The result
 // (state, change counts, evaluations, steps) is the sparse sweep's exactly; only the work differs.
 //
+// The change counts are the pending flags: a node's count is written (0 or 1) before any reader
+// reads it, since readers have higher ranks, and the caller raises the counts of the inputs and
+// registers that changed to 1 for the sweep.
+//
 // The nodes come in the sweep's order (by rank, and within a rank by operation and arity).
 #include <cstdint>
 #include <span>
@@ -25,11 +29,10 @@ class DenseSweep {
              std::span<const std::uint32_t> ranks);
 
   struct Tact {
-    Value* state;            // by VarId index
-    std::uint32_t* changes;  // by VarId index: every node's is written (0 or 1)
+    Value* state;  // by VarId index
     // By VarId index: 1 for the inputs and registers that changed since the last tact, 0 for the
-    // other ones; the nodes' entries are written here. Ignored (every node pending) when all.
-    std::uint8_t* changed;
+    // other ones; every node's is written (0 or 1). Ignored (every node pending) when all.
+    std::uint32_t* changes;
     bool all;
     Value* scratch;  // max(1, max_arity) entries, for the virtual call
     std::uint64_t evaluations = 0;
@@ -37,35 +40,25 @@ class DenseSweep {
   };
   void run(Tact& t) const;
 
+  // A fixed loop over a run's records: (arity + 1) VarId indices each, the node then its
+  // arguments. Returns how many nodes were pending. Chosen at construction.
+  using Kernel = std::uint64_t (*)(const std::uint32_t* rec, const std::uint32_t* end,
+                                   std::uint32_t arity, Value* state, std::uint32_t* changes);
+
  private:
-  using Op = EvalProgram::Op;
-  struct Run;
-  // The loop that runs one run; chosen at construction, so a run costs one indirect call.
-  using Kernel = std::uint64_t (DenseSweep::*)(const Run&, Tact&) const;
   struct Run {
-    Op op;
-    bool by_program;  // evaluated by EvalProgram::eval, each node over its own arguments
-    std::uint32_t arity;
+    Kernel kernel;        // nullptr: by EvalProgram::eval, the records are the nodes alone
+    std::uint32_t arity;  // of every node (fixed loops only)
     std::uint32_t rank;
-    std::uint32_t begin, end;   // positions
-    std::uint32_t arg_begin;    // into args_: arity entries per position (fixed loops only)
-    Kernel kernel, all_kernel;  // a tact with some nodes pending, a tact with all
+    std::uint32_t begin, end;  // into records_
+    std::uint32_t nodes;
   };
-  // A Boolean gate (compiled/bool_folds.hpp) of arity kArity, 0: the run's, known at run time.
-  template <class Fold, Value kFlip, unsigned kArity, bool kAll>
-  std::uint64_t fixed(const Run& run, Tact& t) const;
-  template <bool kAll>
-  std::uint64_t generic(const Run& run, Tact& t) const;
-  template <class Fold, Value kFlip, bool kAll>
-  static Kernel by_arity(std::uint32_t arity);
-  template <bool kAll>
-  static Kernel kernel_for(const Run& run);
+  std::uint64_t by_program(const Run& run, Tact& t) const;
 
   const Network& net_;
   const EvalProgram& prog_;
   std::vector<Run> runs_;
-  std::vector<std::uint32_t> out_;   // by position: the node's VarId index
-  std::vector<std::uint32_t> args_;  // fixed loops: the arguments' VarId indices
+  std::vector<std::uint32_t> records_;
 };
 
 }  // namespace mvl

@@ -92,7 +92,6 @@ void LevelizedRun::build_sweep() {
   }
   sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
   dense_.emplace(net_, prog_, node_at_, rank_at_);
-  changed_flags_.assign(net_.var_count(), 0);
 }
 
 // A dense node costs about 22 instructions and no mispredicted branch, a sparse event 45 to 60
@@ -110,13 +109,14 @@ bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
 }
 
 void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
+  // The inputs' and registers' counts are the sweep's pending flags (dense_sweep.hpp) and zero
+  // otherwise: an iteration changes nodes only.
   if (changed != nullptr)
-    for (VarId v : *changed) changed_flags_[v.index()] = 1;
-  DenseSweep::Tact t{r.state.data(), r.changes.data(), changed_flags_.data(), changed == nullptr,
-                     scratch_.data()};
+    for (VarId v : *changed) r.changes[v.index()] = 1;
+  DenseSweep::Tact t{r.state.data(), r.changes.data(), changed == nullptr, scratch_.data()};
   dense_->run(t);
   if (changed != nullptr)
-    for (VarId v : *changed) changed_flags_[v.index()] = 0;
+    for (VarId v : *changed) r.changes[v.index()] = 0;
   counts_written_ = true;
   r.evaluations += t.evaluations;
   r.steps += t.steps;

@@ -94,8 +94,7 @@ class LevelizedRun {
   std::vector<std::uint32_t> fan_pos_;     // the positions of each variable's readers
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   std::optional<DenseSweep> dense_;
-  std::vector<std::uint8_t> changed_flags_;  // by VarId index, DenseSweep::Tact::changed
-  std::uint64_t last_evaluations_ = 0;       // of the previous sweep
+  std::uint64_t last_evaluations_ = 0;  // of the previous sweep
   // The last sweep was dense: it wrote every node's change count (touched_ lists none of them),
   // so a sparse sweep, which counts up from zero, clears them first.
   bool counts_written_ = false;
