@@ -6,14 +6,10 @@
 // changes of the steps revealed so far.
 #include <fmt/format.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
 #include "apps/output.hpp"
 #include "apps/repl_session.hpp"
 #include "engine/waveform/vcd_writer.hpp"
+#include "netlists/stimulus_file.hpp"
 
 namespace mvl::cli {
 namespace {
@@ -146,15 +142,7 @@ void ReplSession::reset() {
 }
 
 bool ReplSession::load_stimulus(const std::string& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.error(codes::kFile, SourceLoc{path},
-                "cannot open stimulus file: " + std::string(std::strerror(errno)));
-    return false;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  auto stim = parse_stimulus(text.str(), path, net_, diags);
+  auto stim = mvl::load_stimulus(path, net_, diags);
   if (!stim) return false;
   stimulus_ = std::move(*stim);
   stimulus_name_ = path;

@@ -6,13 +6,9 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <ostream>
-#include <sstream>
 
 #include "apps/cli_common.hpp"
 #include "apps/command.hpp"
@@ -25,23 +21,12 @@
 #include "engine/simulate/simulator.hpp"
 #include "engine/simulate/stimulus.hpp"
 #include "engine/waveform/vcd_writer.hpp"
+#include "netlists/stimulus_file.hpp"
 
 namespace mvl::cli {
 namespace {
 
 enum class OnOscillation { stop, x, keep };
-
-std::optional<std::string> read_file(const std::string& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.error(codes::kFile, SourceLoc{path},
-                "cannot open stimulus file: " + std::string(std::strerror(errno)));
-    return std::nullopt;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class Run final : public Command {
  public:
@@ -92,9 +77,7 @@ class Run final : public Command {
     if (!net || rep.diags().has_errors()) return rep.fail();
     std::optional<Stimulus> stim;
     if (!stimulus_.empty()) {
-      auto text = read_file(stimulus_, rep.diags());
-      if (!text) return rep.fail();
-      stim = parse_stimulus(*text, stimulus_, *net, rep.diags());
+      stim = load_stimulus(stimulus_, *net, rep.diags());
       if (!stim) return rep.fail();
     } else if (!net->inputs().empty()) {
       rep.diags().error(codes::kMissingInput, {},

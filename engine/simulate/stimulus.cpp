@@ -106,10 +106,8 @@ std::span<const Value> Stimulus::tact(std::size_t t) const {
 
 void Stimulus::append(std::span<const Value> row) {
   if (bytes_) {
-    const std::size_t base = narrow_.size();
-    narrow_.resize(base + row.size());
-    for (std::size_t i = 0; i < row.size(); ++i)
-      narrow_[base + i] = static_cast<std::uint8_t>(row[i]);
+    // push_back, not resize: resizing a row's worth cleared it first, a memset call per tact.
+    for (const Value v : row) narrow_.push_back(static_cast<std::uint8_t>(v));
   } else {
     wide_.insert(wide_.end(), row.begin(), row.end());
   }
