@@ -1,9 +1,7 @@
 // `mvlsim run --engine`: the choice between the scalar and the pattern-parallel engine (rules in
 // engine_choice.hpp) and the parallel tact loop's output, identical to the scalar loop's in
 // apps/run.cpp: "t outputs" lines, or the peers' checksum (../shared/peers/README.md), or the
-// same as JSON. The CPU time of the engine's loop (sim_cpu_s) is measured here, in the app, so
-// that benchmarks can time the vectors without the process start-up, as the peers' Verilator
-// driver does; --passes repeats the loop for that purpose.
+// same as JSON, with the CPU time of the loop over every --passes (sim_cpu_s).
 #include "apps/engine_choice.hpp"
 
 #include <fmt/format.h>
@@ -20,12 +18,6 @@
 
 namespace mvl::cli {
 namespace {
-
-double cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // run.cpp's output_string over output codes: one character per output when every value name is
 // one character, else the names separated by spaces.
@@ -44,6 +36,12 @@ std::string output_string(const Network& net, std::span<const Value> codes) {
 
 }  // namespace
 
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 void add_engine_options(CLI::App& app, EngineRequest& request) {
   app.add_option("--engine", request.engine,
                  "scalar (every domain and diagnostic), parallel (binary and 0/1/X/Z networks, "
@@ -60,19 +58,19 @@ void add_engine_options(CLI::App& app, EngineRequest& request) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20))
       ->type_name("S");
   app.add_option("--passes", request.passes,
-                 "Parallel engine: repeat the run K times (for timing; results of the first "
-                 "pass, sim_cpu_s of all in --json)")
+                 "Repeat the run K times from reset (for timing; results of the first pass, "
+                 "sim_cpu_s of all in --json)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 32))
       ->type_name("K");
 }
 
 std::optional<EngineKind> choose_engine(const EngineRequest& request, const RunSettings& settings,
                                         const Network& net, Diagnostics& diags) {
-  const bool parallel_only = request.streams > 1 || request.passes > 1;
+  const bool parallel_only = request.streams > 1;
   if (request.engine == EngineKind::scalar) {
     if (parallel_only) {
       diags.error(codes::kUnsupported, {},
-                  "--streams and --passes need the parallel engine (--engine parallel or auto)");
+                  "--streams needs the parallel engine (--engine parallel or auto)");
       return std::nullopt;
     }
     return EngineKind::scalar;
@@ -101,7 +99,7 @@ std::optional<EngineKind> choose_engine(const EngineRequest& request, const RunS
   const bool parallel = !why && !cyclic && settings.default_method && settings.scalar_only.empty();
   if (!parallel && parallel_only) {
     diags.error(codes::kUnsupported, {},
-                "--streams and --passes need the parallel engine, and auto chose scalar: " +
+                "--streams needs the parallel engine, and auto chose scalar: " +
                     (why                             ? *why
                      : cyclic                        ? std::string("the network has a cyclic core")
                      : !settings.scalar_only.empty() ? settings.scalar_only + " was given"

@@ -34,11 +34,16 @@ enum class EngineKind { scalar, parallel, automatic };
 struct EngineRequest {
   EngineKind engine = EngineKind::scalar;
   std::size_t streams = 1;   // --streams: independent stimulus blocks (parallel engine)
-  std::uint64_t passes = 1;  // --passes: repeat the run (timing), results of the first pass
+  std::uint64_t passes = 1;  // --passes: repeat the run from reset (timing), first pass's results
 };
 
 // Adds --engine, --streams and --passes.
 void add_engine_options(CLI::App& app, EngineRequest& request);
+
+// CPU seconds of this process (CLOCK_PROCESS_CPUTIME_ID): both engines' sim_cpu_s is the
+// difference around their tact loop, so that benchmarks time the vectors without the process
+// start-up, as the peers' Verilator driver does.
+double cpu_seconds();
 
 // What else the run asked for.
 struct RunSettings {

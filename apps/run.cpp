@@ -108,6 +108,11 @@ class Run final : public Command {
     if (auto done =
             run_with_chosen_engine(engine_, settings, *net, stim ? &*stim : nullptr, tacts, rep))
       return *done;
+    if (engine_.passes > 1 && !vcd_file_.empty()) {
+      rep.diags().error(codes::kUnsupported, {},
+                        "--passes repeats the run for timing and --vcd writes one run: give one");
+      return rep.fail();
+    }
     // 2. The trace.
     auto trace = parse_method(method_, *net, rep.diags());
     if (!trace || rep.diags().has_errors()) return rep.fail();
@@ -125,7 +130,8 @@ class Run final : public Command {
     auto sample = [&](std::uint64_t t, const State& state) {
       if (vcd) vcd->sample(t, state);
     };
-    // 4. The tact loop: settle, sample, clock.
+    // 4. The tact loop: settle, sample, clock. --passes runs it again from reset, for timing only:
+    // the results are the first pass's.
     Simulator sim(*net, std::move(*trace), iteration_);
     sim.reset(zero_registers_);
     sim.set_active_structure(active_structure_);
@@ -133,68 +139,77 @@ class Run final : public Command {
     OutputSampler sampler(*net);
     Json outputs = Json::array();
     std::uint64_t oscillations = 0;
-    for (std::uint64_t t = 0; t < tacts; ++t) {
-      const IterationResult& r = sim.settle(stim ? stim->tact(t) : std::span<const Value>{});
-      if (r.status == IterationStatus::failure) {
-        sample(t, r.state);
-        rep.add(failure_report(*net, r, fmt::format("tact {}: ", t), Json{{"tact", t}}));
-        return rep.fail();
-      }
-      if (r.status == IterationStatus::oscillation) {
-        ++oscillations;
-        const std::size_t n = r.oscillating.size();
-        std::string what = fmt::format(
-            "tact {}: no solution: {} node{} still changing after {} changes (limit): {}", t, n,
-            n == 1 ? "" : "s", iteration_.change_limit, join_names(*net, r.oscillating));
-        // x: the oscillating nodes at X, then the tact settled again so that the X reaches the
-        // outputs; a tact that still has no solution then is an error too.
-        const bool forced = on_oscillation_ == OnOscillation::x && sim.force_unknown(r.oscillating);
-        if (forced && sim.resettle().status != IterationStatus::solved) {
-          const IterationResult& again = sim.last();
-          sample(t, again.state);
-          if (again.status == IterationStatus::failure) {
-            rep.add(failure_report(*net, again, fmt::format("tact {}: ", t), Json{{"tact", t}}));
+    OutputChecksum later;
+    const double loop_start = cpu_seconds();
+    for (std::uint64_t pass = 0; pass < engine_.passes; ++pass) {
+      const bool first = pass == 0;
+      if (!first) sim.reset(zero_registers_);
+      OutputChecksum& into = first ? sum : later;
+      for (std::uint64_t t = 0; t < tacts; ++t) {
+        const IterationResult& r = sim.settle(stim ? stim->tact(t) : std::span<const Value>{});
+        if (r.status == IterationStatus::failure) {
+          sample(t, r.state);
+          rep.add(failure_report(*net, r, fmt::format("tact {}: ", t), Json{{"tact", t}}));
+          return rep.fail();
+        }
+        if (r.status == IterationStatus::oscillation) {
+          oscillations += first ? 1 : 0;
+          const std::size_t n = r.oscillating.size();
+          std::string what = fmt::format(
+              "tact {}: no solution: {} node{} still changing after {} changes (limit): {}", t, n,
+              n == 1 ? "" : "s", iteration_.change_limit, join_names(*net, r.oscillating));
+          // x: the oscillating nodes at X, then the tact settled again so that the X reaches the
+          // outputs; a tact that still has no solution then is an error too.
+          const bool forced =
+              on_oscillation_ == OnOscillation::x && sim.force_unknown(r.oscillating);
+          if (forced && sim.resettle().status != IterationStatus::solved) {
+            const IterationResult& again = sim.last();
+            sample(t, again.state);
+            if (again.status == IterationStatus::failure) {
+              rep.add(failure_report(*net, again, fmt::format("tact {}: ", t), Json{{"tact", t}}));
+              return rep.fail();
+            }
+            rep.add(oscillation_diagnostic(
+                *net, make_oscillation_report(*net, again, iteration_),
+                fmt::format("tact {}: no solution even with the oscillating nodes at X: {} still "
+                            "changing",
+                            t, join_names(*net, again.oscillating)),
+                Json{{"tact", t}}));
             return rep.fail();
           }
-          rep.add(oscillation_diagnostic(
-              *net, make_oscillation_report(*net, again, iteration_),
-              fmt::format("tact {}: no solution even with the oscillating nodes at X: {} still "
-                          "changing",
-                          t, join_names(*net, again.oscillating)),
-              Json{{"tact", t}}));
+          if (on_oscillation_ == OnOscillation::stop ||
+              (on_oscillation_ == OnOscillation::x && !forced)) {
+            sample(t, r.state);
+            auto d = oscillation_diagnostic(*net, make_oscillation_report(*net, r, iteration_),
+                                            what, Json{{"tact", t}});
+            if (on_oscillation_ == OnOscillation::x)
+              d.diagnostic.notes.push_back("a domain of these nodes has no X value");
+            rep.add(std::move(d));
+            return rep.fail();
+          }
+        }
+        sample(t, sim.state());
+        // The sampled outputs (engine/simulate/output_sampler.hpp): names formatted once, the text
+        // built in a reused buffer, and no text at all for a checksum of one-character names.
+        if (checksum_ && sampler.foldable()) {
+          sampler.fold(sim.state(), into);
+        } else {
+          const std::string& po = sampler.sample(sim.state());
+          if (checksum_)
+            into.add(po);
+          else if (first && rep.json())
+            outputs.push_back(po);
+          else if (first)
+            rep.out() << t << " " << po << "\n";
+        }
+        if (!sim.clock()) {
+          rep.add(failure_report(*net, sim.last(), fmt::format("tact {}, clock: ", t),
+                                 Json{{"tact", t}, {"clock", true}}));
           return rep.fail();
         }
-        if (on_oscillation_ == OnOscillation::stop ||
-            (on_oscillation_ == OnOscillation::x && !forced)) {
-          sample(t, r.state);
-          auto d = oscillation_diagnostic(*net, make_oscillation_report(*net, r, iteration_), what,
-                                          Json{{"tact", t}});
-          if (on_oscillation_ == OnOscillation::x)
-            d.diagnostic.notes.push_back("a domain of these nodes has no X value");
-          rep.add(std::move(d));
-          return rep.fail();
-        }
-      }
-      sample(t, sim.state());
-      // The sampled outputs (engine/simulate/output_sampler.hpp): names formatted once, the text
-      // built in a reused buffer, and no text at all for a checksum of one-character names.
-      if (checksum_ && sampler.foldable()) {
-        sampler.fold(sim.state(), sum);
-      } else {
-        const std::string& po = sampler.sample(sim.state());
-        if (checksum_)
-          sum.add(po);
-        else if (rep.json())
-          outputs.push_back(po);
-        else
-          rep.out() << t << " " << po << "\n";
-      }
-      if (!sim.clock()) {
-        rep.add(failure_report(*net, sim.last(), fmt::format("tact {}, clock: ", t),
-                               Json{{"tact", t}, {"clock", true}}));
-        return rep.fail();
       }
     }
+    const double loop_cpu = cpu_seconds() - loop_start;
     if (vcd) {
       vcd->close();
       if (!vcd->good()) {
@@ -217,6 +232,8 @@ class Run final : public Command {
       j["evaluations"] = sim.evaluations();
       if (sim.active_structure())
         j["structure_recomputations"] = sim.active_structure()->recomputations();
+      j["passes"] = engine_.passes;
+      j["sim_cpu_s"] = loop_cpu;
       rep.print(j);
     } else if (checksum_) {
       rep.out() << sum.hex() << "\n";

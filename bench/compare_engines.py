@@ -4,9 +4,11 @@
 For every circuit of ../shared/peers/expected_checksums.csv (or --circuits), with the peers'
 stimulus (../shared/peers/gen_stim.py, SHA-256 checked against the csv) and checksum:
 
-  scalar    `mvlsim run C.bench --stimulus stim.txt --checksum --json [--method M]`; CPU time
-            (user + sys, wait4) of the full run minus that of a --tacts 1 run, over N - 1
-            vectors (the peers' start-up subtraction, ../shared/peers/README.md "Timing method").
+  scalar    `mvlsim run C.bench --stimulus stim.txt --checksum --json --passes K [--method M]`;
+            CPU time (user + sys, wait4) of that run minus that of a --tacts 1 run, over K x N - 1
+            vectors (the peers' start-up subtraction, ../shared/peers/README.md "Timing method";
+            K passes, each from reset, so that the difference is at least --min-sec and not the
+            few milliseconds of one pass of a small circuit, as the testbench's +PASSES).
   parallel  `mvlsim run ... --engine parallel --passes K --json`: the engine's own CPU time of
             the vector loop (sim_cpu_s, CLOCK_PROCESS_CPUTIME_ID), K passes so that it runs for
             at least --min-sec, exactly as the peers time Verilator through vmain.cpp.
@@ -58,7 +60,7 @@ def parse_args():
                     help="parallel streams for the sequential circuits [64]")
     ap.add_argument("--method", default="", help="scalar trace (--method), [mvlsim's default]")
     ap.add_argument("--min-sec", type=float, default=0.5,
-                    help="CPU seconds a parallel or Verilator measurement runs for [0.5]")
+                    help="CPU seconds a scalar, parallel or Verilator measurement runs for [0.5]")
     ap.add_argument("--no-verilator", action="store_true")
     ap.add_argument("--no-icarus", action="store_true")
     ap.add_argument("--callgrind", action="store_true", help="add callgrind instruction counts")
@@ -174,13 +176,20 @@ class Circuit:
         return cmd + (["--method", self.a.method] if self.a.method else [])
 
     def measure_scalar(self, r):
-        full, rc, text = run_timed(self.scalar_cmd(), self.d, os.path.join(self.d, "sc_%d" % r))
+        start, _, _ = run_timed(self.scalar_cmd() + ["--tacts", "1"], self.d,
+                                os.path.join(self.d, "sc1_%d" % r))
+        probe, rc, text = run_timed(self.scalar_cmd(), self.d, os.path.join(self.d, "sc_%d" % r))
         if rc != 0:
             raise RuntimeError("scalar run failed, see %s/sc_%d.err" % (self.d, r))
         self.check("scalar", json.loads(text).get("checksum"))
-        start, _, _ = run_timed(self.scalar_cmd() + ["--tacts", "1"], self.d,
-                                os.path.join(self.d, "sc1_%d" % r))
-        return (self.n - 1) / (full - start) if full > start else None
+        passes = max(1, int(self.a.min_sec / max(probe - start, 1e-3)) + 1)
+        if passes > 1:
+            probe, rc, text = run_timed(self.scalar_cmd() + ["--passes", str(passes)], self.d,
+                                        os.path.join(self.d, "scp_%d" % r))
+            if rc != 0:
+                raise RuntimeError("scalar run failed, see %s/scp_%d.err" % (self.d, r))
+            self.check("scalar", json.loads(text).get("checksum"))
+        return (passes * self.n - 1) / (probe - start) if probe > start else None
 
     def parallel(self, streams, passes, stem):
         stim = "streams.txt" if streams > 1 else "stim.txt"
@@ -282,14 +291,15 @@ def report(a, circuits, started, loads):
         "- command (in %s): `%s`" % (ROOT, shlex.join([os.path.relpath(sys.argv[0], ROOT)]
                                                        + sys.argv[1:])),
         "",
-        "vec/s: scalar and Icarus = (N - 1) / (median CPU s of the full runs - median CPU s of "
-        "the 1-vector runs); parallel and Verilator = vectors / the CPU s of their own timed "
+        "vec/s: Icarus = (N - 1) / (CPU s of the full run - CPU s of the 1-vector run); scalar "
+        "the same over K passes of the N vectors (--passes K, each from reset), K x N - 1 "
+        "vectors taking at least %.1f s; parallel and Verilator = vectors / the CPU s of their own timed "
         "vector loop, repeated for at least %.1f s (Verilator's vmain.cpp; mvlsim --passes). "
         "Sequential circuits, parallel x%d: %d independent streams of N cycles at once, cycles/s "
         "of all of them (stream 0 is the peers' stimulus). Medians of %d runs. "
         "Targets (issue 6): scalar >= 30 x Icarus (100 x on c6288, c7552); parallel >= 3 x "
         "Verilator on the combinational circuits (5 x on c6288)."
-        % (a.min_sec, a.streams, a.streams, a.repeat),
+        % (a.min_sec, a.min_sec, a.streams, a.streams, a.repeat),
         "",
         "| circuit | kind | gates | N | scalar vec/s | parallel vec/s | parallel x%d cyc/s "
         "| Icarus vec/s | Verilator vec/s | scalar / Icarus | parallel / Verilator "

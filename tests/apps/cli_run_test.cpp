@@ -1,7 +1,8 @@
 // mvlsim run: tact simulation under a stimulus file. The text and --json output of a 3-bit
 // counter (exact lines, and steps and evaluations equal to the library's Simulator), --tacts,
-// --method, --checksum (the README's worked example on c17), the errors with their exit codes and
-// messages (a missing stimulus file E012, bad stimulus lines E001/E010 with file:line:column,
+// --method, --passes, --checksum (the README's worked example on c17), the errors with their exit
+// codes and messages (a missing stimulus file E012, bad stimulus lines E001/E010 with
+// file:line:column,
 // --tacts beyond the stimulus E023, inputs without a stimulus E020, a network without inputs and
 // without --tacts E020, a bad method E022), and oscillation under --on-oscillation stop, continue
 // (every tact without a solution counted, also when nothing changed between them) and x (the X
@@ -103,6 +104,30 @@ TEST_F(CliRun, TactsRunsThatManyLinesOfTheStimulus) {
   auto none = run_mvlsim("run " + counter_ + " --stimulus " + counter_stim_ + " --tacts 0 --json");
   EXPECT_EQ(none.exit_code, 0);
   EXPECT_EQ(json::parse(none.out)["outputs"], json::array());
+}
+
+// --passes K: the run K times, each from reset; what is printed and counted is one pass's (the
+// counts would be K times as large if a pass went on from the previous one's state and totals).
+TEST_F(CliRun, PassesRepeatTheRunFromResetAndReportOnePass) {
+  const std::string base = "run " + counter_ + " --stimulus " + counter_stim_;
+  EXPECT_EQ(run_mvlsim(base + " --passes 3").out, "0 000\n1 100\n2 010\n3 010\n4 110\n");
+  const json one = run_mvlsim_json(base + " --json");
+  const json three = run_mvlsim_json(base + " --passes 3 --json");
+  EXPECT_EQ(one["passes"], 1);
+  EXPECT_EQ(three["passes"], 3);
+  EXPECT_EQ(three["outputs"], one["outputs"]);
+  EXPECT_EQ(three["steps"], one["steps"]);
+  EXPECT_EQ(three["evaluations"], one["evaluations"]);
+  ASSERT_TRUE(three["sim_cpu_s"].is_number());
+  EXPECT_GE(three["sim_cpu_s"].get<double>(), 0.0);
+  EXPECT_EQ(run_mvlsim(base + " --passes 4 --checksum").out, run_mvlsim(base + " --checksum").out);
+  // One waveform of K runs would be meaningless: a usage the run refuses, before simulating.
+  const std::string vcd = temp("passes.vcd", "");
+  auto r = run_mvlsim(base + " --passes 2 --vcd " + vcd);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("error[E011]: --passes repeats the run for timing and --vcd writes one run"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST_F(CliRun, EveryMethodGivesTheSameOutputs) {
