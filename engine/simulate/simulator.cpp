@@ -60,20 +60,7 @@ void Simulator::reset(bool zero_registers) {
 const IterationResult& Simulator::settle(std::span<const Value> inputs) {
   State state = std::move(last_.state);
   const auto ins = net_.inputs();
-  // Branch-free: whether an input changed is as good as random from tact to tact.
-  const std::size_t n = std::min(ins.size(), inputs.size());
-  const std::size_t base = changed_.size();
-  changed_.resize(base + n);
-  VarId* const out = changed_.data() + base;
-  Value* const s = state.data();
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    Value& v = s[ins[i].index()];
-    out[k] = ins[i];
-    k += v != inputs[i];
-    v = inputs[i];
-  }
-  changed_.resize(base + k);
+  commit(ins.first(std::min(ins.size(), inputs.size())), inputs.data(), state.data());
   if (active_ && active_->update(state, tact_))
     active_iterator_.emplace(net_, Trace::steps(active_->structure().rank_sets()), options_);
   solve(std::move(state));
@@ -127,8 +114,24 @@ bool Simulator::clock() {
   }
   if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
-  for (std::size_t i = 0; i < regs.size(); ++i) set_register(regs[i], next[i]);
+  commit(regs, next, last_.state.data());
   return true;
+}
+
+// Branch-free: whether an input or a register changed is as good as random from tact to tact
+// (clock() on s5378: 14% of the run with a branch per register, perf record).
+void Simulator::commit(std::span<const VarId> vars, const Value* values, Value* state) {
+  const std::size_t base = changed_.size();
+  changed_.resize(base + vars.size());
+  VarId* const out = changed_.data() + base;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    Value& v = state[vars[i].index()];
+    out[k] = vars[i];
+    k += v != values[i];
+    v = values[i];
+  }
+  changed_.resize(base + k);
 }
 
 void Simulator::set_register(VarId reg, Value v) {

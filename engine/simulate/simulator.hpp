@@ -66,6 +66,8 @@ class Simulator {
 
  private:
   void solve(State state);
+  // Writes values[i] into vars[i] and appends those that changed to changed_.
+  void commit(std::span<const VarId> vars, const Value* values, Value* state);
 
   const Network& net_;
   std::optional<Iterator> iterator_;  // always set; replaced by set_trace
