@@ -61,10 +61,10 @@ EvalProgram::EvalProgram(const Network& net) : net_(&net) {
     Instr& in = instr_[v.index()];
     const auto a = net.args(v);
     in.arg_begin = static_cast<std::uint32_t>(args_.size());
-    in.arity = static_cast<std::uint32_t>(a.size());
+    in.arity = static_cast<std::uint32_t>(std::min<std::size_t>(a.size(), kMaxArity));
     for (VarId x : a) args_.push_back(x.index());
-    strides_.resize(args_.size(), 0);
-    if (net.may_fail(v)) return;  // failure() must see every evaluation: keep the call
+    if (a.size() > kMaxArity) return;  // beyond the instruction's field: the call
+    if (net.may_fail(v)) return;       // failure() must see every evaluation: keep the call
     if (net.block(v).memory_words() != 0) return;  // a memory: clocked by the Simulator itself
     const Op op = compiled_op(net.block(v).bool_form());
     // A one-argument function needs its argument; buf and inv need exactly one.
@@ -94,18 +94,19 @@ bool EvalProgram::try_tabulate(VarId node, std::uint64_t& budget) {
   if (entries > budget) return false;
   budget -= entries;
 
-  std::vector<Value> table(entries);
-  std::vector<Value> args(a.size(), 0), sizes(a.size());
+  const std::size_t n = a.size();
+  std::vector<Value> table(n + entries);  // the weights, then the entries
+  std::vector<Value> args(n, 0), sizes(n);
   std::uint64_t stride = 1;
-  for (std::size_t i = 0; i < a.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     sizes[i] = net.domain(a[i]).size();
-    strides_[in.arg_begin + i] = static_cast<std::uint32_t>(stride);
+    table[i] = stride;
     stride *= sizes[i];
   }
   const Block& block = net.block(node);
   // Odometer over the argument codes, argument 0 fastest: entry e has args[i] = digit i of e.
   for (std::uint64_t e = 0; e < entries; ++e) {
-    table[e] = block.eval(args);
+    table[n + e] = block.eval(args);
     for (std::size_t i = 0; i < args.size(); ++i) {
       if (++args[i] < sizes[i]) break;
       args[i] = 0;

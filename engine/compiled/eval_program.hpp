@@ -125,10 +125,10 @@ class EvalProgram {
         return in.op == Op::q_xor ? acc : acc ^ 1;
       }
       case Op::table: {
-        const std::uint32_t* stride = strides_.data() + in.arg_begin;
+        const Value* const t = tables_.data() + in.aux;  // the strides, then the entries
         std::uint64_t index = 0;
-        for (std::uint32_t i = 0; i < n; ++i) index += state[a[i]] * stride[i];
-        return tables_[in.aux + index];
+        for (std::uint32_t i = 0; i < n; ++i) index += state[a[i]] * t[i];
+        return t[n + index];
       }
       case Op::call:
         break;
@@ -140,22 +140,24 @@ class EvalProgram {
   Op op(std::uint32_t node) const { return instr_[node].op; }
   // How the nodes were compiled, for tests and reports.
   std::size_t count(Op op) const;
-  std::size_t table_entries() const { return tables_.size(); }
+  std::size_t table_entries() const { return tables_.size(); }  // weights included
 
  private:
+  static constexpr std::uint32_t kMaxArity = (1u << 24) - 1;  // Instr::arity's field
   struct Instr {
-    std::uint32_t arg_begin = 0;  // into args_ (and strides_)
-    std::uint32_t arity = 0;
+    std::uint32_t arg_begin = 0;  // into args_
+    std::uint32_t arity : 24 = 0;
+    Op op : 8 = Op::call;
     std::uint32_t aux = 0;  // table: offset into tables_
-    Op op = Op::call;
   };
   bool try_tabulate(VarId node, std::uint64_t& budget);
   std::uint32_t store_table(std::vector<Value>&& table);
 
   const Network* net_;
-  std::vector<Instr> instr_;            // by VarId index (inputs and registers: call, unused)
-  std::vector<std::uint32_t> args_;     // argument VarId indices, by instruction
-  std::vector<std::uint32_t> strides_;  // table nodes: the mixed-radix weight of each argument
+  std::vector<Instr> instr_;         // by VarId index (inputs and registers: call, unused)
+  std::vector<std::uint32_t> args_;  // argument VarId indices, by instruction
+  // Per table: the mixed-radix weight of each argument, then the entries (one block, stored once
+  // for every node with the same weights and entries).
   std::vector<Value> tables_;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> dedup_;  // build only: by hash
 };

@@ -36,6 +36,9 @@ const EvalProgram* Iterator::program() const {
 Iterator::Iterator(const Network& net, Trace trace, IterationOptions options)
     : net_(net), trace_(std::move(trace)), options_(options) {
   const std::size_t vars = net_.var_count();
+  // The levelized trace runs in its own LevelizedRun: the steps and buffers below, 32 bytes per
+  // variable, are for the other traces only.
+  const bool levelized = trace_.kind() == TraceKind::levelized;
   std::vector<std::uint8_t> seen(vars, 0);
   std::size_t widest = net_.nodes().size();
   step_begin_.push_back(0);
@@ -45,7 +48,7 @@ Iterator::Iterator(const Network& net, Trace trace, IterationOptions options)
       // Only equations can be recomputed; Trace::parse reports anything else, this keeps a trace
       // built by hand from reaching a missing block.
       if (!v.valid() || v.index() >= vars || !net_.is_node(v)) continue;
-      step_nodes_.push_back(v);
+      if (!levelized) step_nodes_.push_back(v);
       if (!seen[v.index()]) {
         seen[v.index()] = 1;
         ++cover_target_;
@@ -54,15 +57,17 @@ Iterator::Iterator(const Network& net, Trace trace, IterationOptions options)
     widest = std::max(widest, step_nodes_.size() - begin);
     step_begin_.push_back(static_cast<std::uint32_t>(step_nodes_.size()));
   }
-  next_.resize(widest);
   scratch_.resize(std::max<std::size_t>(net_.max_arity(), 1));
+  if (levelized) {
+    levelized_ = std::make_unique<LevelizedRun>(net_, trace_.ranks(), options_);
+    return;
+  }
+  next_.resize(widest);
   changed_.reserve(widest);
   current_.reserve(widest);
   pending_.reserve(widest);
   stamp_.assign(vars, 0);
   pending_stamp_.assign(vars, 0);
-  if (trace_.kind() == TraceKind::levelized)
-    levelized_ = std::make_unique<LevelizedRun>(net_, trace_.ranks(), options_);
 }
 
 IterationResult Iterator::run(State start) { return run_from(std::move(start), nullptr); }

@@ -39,6 +39,15 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
     rank_[v.index()] = rk;
     levels = std::max(levels, rk);
   }
+  scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
+  touched_.assign(vars, 0);
+  build_sweep();
+  // The sweep needs none of the buckets (nor the ranks by VarId, now in its positions): for a
+  // million gates, 13 MB less.
+  if (sweep_) {
+    rank_ = {};
+    return;
+  }
   std::vector<std::uint32_t> count(levels + 2, 0);
   for (VarId v : net.nodes()) ++count[rank_[v.index()]];
   bucket_begin_.assign(levels + 2, 0);
@@ -53,13 +62,10 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
   pending_.assign(vars, 0);
   step_node_.resize(widest);
   step_value_.resize(widest);
-  scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
-  touched_.assign(vars, 0);
   if (options_.observer != nullptr) {
     observed_.reserve(widest);
     observed_changed_.reserve(widest);
   }
-  build_sweep();
 }
 
 void LevelizedRun::build_sweep() {
