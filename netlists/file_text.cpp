@@ -38,12 +38,14 @@ bool read_all(int fd, std::string& text) {
 }  // namespace
 
 std::optional<FileText> FileText::load(const std::string& path, std::string_view what,
-                                       std::string& error) {
-  const Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
-  if (file.fd < 0) {
-    error = "cannot open " + std::string(what) + ": " + std::strerror(errno);
+                                       Diagnostics& diags) {
+  auto fail = [&](const char* step) {
+    diags.error(codes::kFile, SourceLoc{path},
+                std::string(step) + " " + std::string(what) + ": " + std::strerror(errno));
     return std::nullopt;
-  }
+  };
+  const Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  if (file.fd < 0) return fail("cannot open");
   FileText t;
   struct stat st {};
   if (::fstat(file.fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
@@ -55,10 +57,7 @@ std::optional<FileText> FileText::load(const std::string& path, std::string_view
       return t;
     }
   }
-  if (!read_all(file.fd, t.copy_)) {
-    error = "cannot read " + std::string(what) + ": " + std::strerror(errno);
-    return std::nullopt;
-  }
+  if (!read_all(file.fd, t.copy_)) return fail("cannot read");
   return t;
 }
 

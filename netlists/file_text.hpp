@@ -8,14 +8,16 @@
 #include <string>
 #include <string_view>
 
+#include "engine/diagnostic.hpp"
+
 namespace mvl {
 
 class FileText {
  public:
-  // The file's text, or nullopt with `error` set to "cannot open <what>: <reason>" or "cannot
-  // read <what>: <reason>".
+  // The file's text, or nullopt with E012 in diags: "cannot open <what>: <reason>" or "cannot
+  // read <what>: <reason>", at the path.
   static std::optional<FileText> load(const std::string& path, std::string_view what,
-                                      std::string& error);
+                                      Diagnostics& diags);
   FileText(FileText&& other) noexcept;
   FileText(const FileText&) = delete;
   FileText& operator=(const FileText&) = delete;

@@ -52,12 +52,8 @@ std::optional<Network> parse_netlist(std::string_view text, const std::string& f
 
 std::optional<Network> load_netlist(const std::string& path, Diagnostics& diags,
                                     std::string_view format) {
-  std::string error;
-  const auto file = FileText::load(path, "netlist", error);
-  if (!file) {
-    diags.error(codes::kFile, SourceLoc{path}, error);
-    return std::nullopt;
-  }
+  const auto file = FileText::load(path, "netlist", diags);
+  if (!file) return std::nullopt;
   return parse_netlist(file->text(), path, format, diags);
 }
 

@@ -6,12 +6,8 @@ namespace mvl {
 
 std::optional<Stimulus> load_stimulus(const std::string& path, const Network& net,
                                       Diagnostics& diags) {
-  std::string error;
-  const auto file = FileText::load(path, "stimulus file", error);
-  if (!file) {
-    diags.error(codes::kFile, SourceLoc{path}, error);
-    return std::nullopt;
-  }
+  const auto file = FileText::load(path, "stimulus file", diags);
+  if (!file) return std::nullopt;
   return parse_stimulus(file->text(), path, net, diags);
 }
 

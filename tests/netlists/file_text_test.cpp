@@ -25,9 +25,9 @@ TEST(FileText, RegularFileTextIsTheFileBytesAndSurvivesAMove) {
   const std::string path = temp_path("regular");
   const std::string bytes = std::string("INPUT(a)\r\n\0x", 12) + std::string(70000, 'z');
   std::ofstream(path, std::ios::binary) << bytes;
-  std::string error;
-  std::optional<FileText> file = FileText::load(path, "netlist", error);
-  ASSERT_TRUE(file.has_value()) << error;
+  Diagnostics diags;
+  std::optional<FileText> file = FileText::load(path, "netlist", diags);
+  ASSERT_TRUE(file.has_value()) << diags.to_string();
   EXPECT_EQ(file->text(), bytes);
   std::vector<FileText> moved;
   moved.push_back(std::move(*file));
@@ -39,9 +39,9 @@ TEST(FileText, RegularFileTextIsTheFileBytesAndSurvivesAMove) {
 TEST(FileText, EmptyFileAndPipeAreRead) {
   const std::string empty = temp_path("empty");
   std::ofstream(empty, std::ios::binary).close();
-  std::string error;
-  auto file = FileText::load(empty, "netlist", error);
-  ASSERT_TRUE(file.has_value()) << error;
+  Diagnostics diags;
+  auto file = FileText::load(empty, "netlist", diags);
+  ASSERT_TRUE(file.has_value()) << diags.to_string();
   EXPECT_EQ(file->text(), "");
   std::filesystem::remove(empty);
 
@@ -55,21 +55,24 @@ TEST(FileText, EmptyFileAndPipeAreRead) {
     std::ofstream(fifo, std::ios::binary) << bytes;
     ::_exit(0);
   }
-  auto piped = FileText::load(fifo, "stimulus file", error);
-  ASSERT_TRUE(piped.has_value()) << error;
+  auto piped = FileText::load(fifo, "stimulus file", diags);
+  ASSERT_TRUE(piped.has_value()) << diags.to_string();
   EXPECT_EQ(piped->text(), bytes);
   ::waitpid(writer, nullptr, 0);
   std::filesystem::remove(fifo);
 }
 
 TEST(FileText, FailuresNameTheStepTheWhatAndTheReason) {
-  std::string error;
-  EXPECT_FALSE(FileText::load("/nonexistent/x.stim", "stimulus file", error).has_value());
-  EXPECT_EQ(error, "cannot open stimulus file: No such file or directory");
+  Diagnostics missing;
+  EXPECT_FALSE(FileText::load("/nonexistent/x.stim", "stimulus file", missing).has_value());
+  EXPECT_EQ(missing.to_string(),
+            "/nonexistent/x.stim: error[E012]: cannot open stimulus file: No such file or "
+            "directory\n");
   const std::string dir = temp_path("dir");
   std::filesystem::create_directory(dir);
-  EXPECT_FALSE(FileText::load(dir, "netlist", error).has_value());
-  EXPECT_EQ(error, "cannot read netlist: Is a directory");
+  Diagnostics directory;
+  EXPECT_FALSE(FileText::load(dir, "netlist", directory).has_value());
+  EXPECT_EQ(directory.to_string(), dir + ": error[E012]: cannot read netlist: Is a directory\n");
   std::filesystem::remove(dir);
 }
 
