@@ -24,7 +24,7 @@ class App;
 }
 
 namespace mvl {
-struct Stimulus;
+class Stimulus;
 }
 
 namespace mvl::cli {

@@ -24,7 +24,7 @@
 
 namespace mvl {
 
-struct Stimulus;
+class Stimulus;
 
 struct ParallelOptions {
   std::size_t streams = 1;           // independent stimulus blocks (see above)
