@@ -42,8 +42,8 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
   scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
   touched_.assign(vars, 0);
   build_sweep();
-  // The sweep needs none of the buckets (nor the ranks by VarId, now in its positions): for a
-  // million gates, 13 MB less.
+  // The sweep needs none of the buckets (nor the ranks by VarId, now in its positions): 9 bytes
+  // per variable less.
   if (sweep_) {
     rank_ = {};
     return;

@@ -119,7 +119,7 @@ bool Simulator::clock() {
 }
 
 // Branch-free: whether an input or a register changed is as good as random from tact to tact
-// (clock() on s5378: 14% of the run with a branch per register, perf record).
+// (with a branch per register, s5378 took 3.8 us per tact instead of 3.55, run --passes 10).
 void Simulator::commit(std::span<const VarId> vars, const Value* values, Value* state) {
   const std::size_t base = changed_.size();
   changed_.resize(base + vars.size());
