@@ -125,7 +125,7 @@ class EvalProgram {
         return in.op == Op::q_xor ? acc : acc ^ 1;
       }
       case Op::table: {
-        const Value* const t = tables_.data() + in.aux;  // the strides, then the entries
+        const Value* const t = tables_.data() + in.aux;  // the weights, then the entries
         std::uint64_t index = 0;
         for (std::uint32_t i = 0; i < n; ++i) index += state[a[i]] * t[i];
         return t[n + index];
