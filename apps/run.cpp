@@ -154,39 +154,7 @@ class Run final : public Command {
         }
         if (r.status == IterationStatus::oscillation) {
           oscillations += first ? 1 : 0;
-          const std::size_t n = r.oscillating.size();
-          std::string what = fmt::format(
-              "tact {}: no solution: {} node{} still changing after {} changes (limit): {}", t, n,
-              n == 1 ? "" : "s", iteration_.change_limit, join_names(*net, r.oscillating));
-          // x: the oscillating nodes at X, then the tact settled again so that the X reaches the
-          // outputs; a tact that still has no solution then is an error too.
-          const bool forced =
-              on_oscillation_ == OnOscillation::x && sim.force_unknown(r.oscillating);
-          if (forced && sim.resettle().status != IterationStatus::solved) {
-            const IterationResult& again = sim.last();
-            sample(t, again.state);
-            if (again.status == IterationStatus::failure) {
-              rep.add(failure_report(*net, again, fmt::format("tact {}: ", t), Json{{"tact", t}}));
-              return rep.fail();
-            }
-            rep.add(oscillation_diagnostic(
-                *net, make_oscillation_report(*net, again, iteration_),
-                fmt::format("tact {}: no solution even with the oscillating nodes at X: {} still "
-                            "changing",
-                            t, join_names(*net, again.oscillating)),
-                Json{{"tact", t}}));
-            return rep.fail();
-          }
-          if (on_oscillation_ == OnOscillation::stop ||
-              (on_oscillation_ == OnOscillation::x && !forced)) {
-            sample(t, r.state);
-            auto d = oscillation_diagnostic(*net, make_oscillation_report(*net, r, iteration_),
-                                            what, Json{{"tact", t}});
-            if (on_oscillation_ == OnOscillation::x)
-              d.diagnostic.notes.push_back("a domain of these nodes has no X value");
-            rep.add(std::move(d));
-            return rep.fail();
-          }
+          if (!go_on_without_solution(*net, sim, r, t, vcd.get(), rep)) return rep.fail();
         }
         sample(t, sim.state());
         // The sampled outputs (engine/simulate/output_sampler.hpp): names formatted once, the text
@@ -242,6 +210,49 @@ class Run final : public Command {
   }
 
  private:
+  // A tact without a solution, by --on-oscillation: false when the run stops there (the
+  // diagnostic is in rep, the waveform has the tact); true to go on, after the nodes were put at
+  // X and the tact settled again (x) or with the state the iteration stopped in (continue).
+  bool go_on_without_solution(const Network& net, Simulator& sim, const IterationResult& r,
+                              std::uint64_t t, VcdWriter* vcd, Reporter& rep) const {
+    auto sample = [&](const State& state) {
+      if (vcd) vcd->sample(t, state);
+    };
+    const std::size_t n = r.oscillating.size();
+    std::string what = fmt::format(
+        "tact {}: no solution: {} node{} still changing after {} changes (limit): {}", t, n,
+        n == 1 ? "" : "s", iteration_.change_limit, join_names(net, r.oscillating));
+    // x: the oscillating nodes at X, then the tact settled again so that the X reaches the
+    // outputs; a tact that still has no solution then is an error too.
+    const bool forced = on_oscillation_ == OnOscillation::x && sim.force_unknown(r.oscillating);
+    if (forced && sim.resettle().status != IterationStatus::solved) {
+      const IterationResult& again = sim.last();
+      sample(again.state);
+      if (again.status == IterationStatus::failure) {
+        rep.add(failure_report(net, again, fmt::format("tact {}: ", t), Json{{"tact", t}}));
+        return false;
+      }
+      rep.add(oscillation_diagnostic(
+          net, make_oscillation_report(net, again, iteration_),
+          fmt::format("tact {}: no solution even with the oscillating nodes at X: {} still "
+                      "changing",
+                      t, join_names(net, again.oscillating)),
+          Json{{"tact", t}}));
+      return false;
+    }
+    if (on_oscillation_ == OnOscillation::stop ||
+        (on_oscillation_ == OnOscillation::x && !forced)) {
+      sample(r.state);
+      auto d = oscillation_diagnostic(net, make_oscillation_report(net, r, iteration_), what,
+                                      Json{{"tact", t}});
+      if (on_oscillation_ == OnOscillation::x)
+        d.diagnostic.notes.push_back("a domain of these nodes has no X value");
+      rep.add(std::move(d));
+      return false;
+    }
+    return true;
+  }
+
   NetworkOptions options_;
   std::string stimulus_;
   std::optional<std::uint64_t> tacts_;
