@@ -1,6 +1,7 @@
 #include "engine/iterate/dense_sweep.hpp"
 
 #include <cstdint>
+#include <optional>
 
 #include "engine/compiled/bool_folds.hpp"
 
@@ -24,7 +25,7 @@ std::uint64_t fixed(const std::uint32_t* rec, const std::uint32_t* const end,
     const std::uint32_t* const a = rec + 1;
     Value x = Fold::kUnit;
     std::uint32_t pending = 0;
-    for (unsigned i = 0; i < n; ++i) {
+    for (std::uint32_t i = 0; i < n; ++i) {
       x = Fold::apply(x, state[a[i]]);
       pending |= changes[a[i]];
     }
@@ -38,8 +39,70 @@ std::uint64_t fixed(const std::uint32_t* rec, const std::uint32_t* const end,
   return pending_nodes;
 }
 
+// The Boolean gates of up to kMaxSymmetric arguments are symmetric: the value depends only on
+// how many arguments are 1. So one loop per arity serves every operation (and, or, their
+// complements, xor, xnor, buf, inv), reading the value from a table of kMaxSymmetric + 1 bits in
+// the top bits of the node's record word. A run's entry and exit cost more than that decoding
+// when the run is short: a rank's groups of fewer than kLongGroup nodes of one operation and
+// arity share one such run (c880: 95 runs become 57; per vector, run --passes 20: c880 0.94 to
+// 0.81 us, s1196 1.25 to 1.00 us). Longer groups keep their operation's loop, three instructions
+// a node cheaper: tables everywhere made c6288 7% slower. 16 measured better than 8 or 32.
+constexpr unsigned kMaxSymmetric = 4;
+constexpr unsigned kTableShift = 32 - (kMaxSymmetric + 1);
+constexpr std::uint32_t kNodeMask = (std::uint32_t{1} << kTableShift) - 1;
+constexpr std::size_t kLongGroup = 16;
+
+template <unsigned kArity>
+std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end, std::uint32_t,
+                        Value* const state, std::uint32_t* const changes) {
+  std::uint64_t pending_nodes = 0;
+#pragma GCC unroll 4
+  for (; rec != end; rec += kArity + 1) {
+    const std::uint32_t* const a = rec + 1;
+    Value ones = 0;
+    std::uint32_t pending = 0;
+    for (unsigned i = 0; i < kArity; ++i) {
+      ones += state[a[i]];
+      pending |= changes[a[i]];
+    }
+    const Value x = (rec[0] >> (kTableShift + ones)) & 1;
+    const std::uint32_t v = rec[0] & kNodeMask;
+    const auto c = static_cast<std::uint32_t>(x != state[v]);
+    state[v] = x;
+    changes[v] = c;
+    pending_nodes += pending;
+  }
+  return pending_nodes;
+}
+
+// Bit k: the gate's value when k of its n arguments are 1; nullopt for any other operation.
+std::optional<std::uint32_t> symmetric_table(Op op, unsigned n) {
+  const std::uint32_t all = (std::uint32_t{1} << (n + 1)) - 1;
+  const std::uint32_t odd = 0xAAAAAAAAu & all;
+  switch (op) {
+    case Op::b_buf:
+      return n == 1 ? std::optional(0b10u) : std::nullopt;
+    case Op::b_inv:
+      return n == 1 ? std::optional(0b01u) : std::nullopt;
+    case Op::b_and:
+      return std::uint32_t{1} << n;
+    case Op::b_nand:
+      return all & ~(std::uint32_t{1} << n);
+    case Op::b_or:
+      return all & ~1u;
+    case Op::b_nor:
+      return 1u;
+    case Op::b_xor:
+      return odd;
+    case Op::b_xnor:
+      return all & ~odd;
+    default:
+      return std::nullopt;
+  }
+}
+
 template <class Fold, Value kFlip>
-DenseSweep::Kernel by_arity(std::size_t arity) {
+DenseSweep::Kernel by_arity(unsigned arity) {
   switch (arity) {
     case 1:
       return &fixed<Fold, kFlip, 1>;
@@ -54,53 +117,85 @@ DenseSweep::Kernel by_arity(std::size_t arity) {
   }
 }
 
-// The Boolean gates' loops; nullptr for any other node. buf and inv are the one-argument and and
-// nand.
-DenseSweep::Kernel kernel_for(Op op, std::size_t arity) {
-  const bool single = arity == 1;
+// The Boolean gates' loops by operation; nullptr for any other node.
+DenseSweep::Kernel by_operation(Op op, unsigned arity) {
   switch (op) {
     case Op::b_buf:
-      return single ? by_arity<AndFold, 0>(1) : nullptr;
-    case Op::b_inv:
-      return single ? by_arity<AndFold, 1>(1) : nullptr;
     case Op::b_and:
-      return single ? nullptr : by_arity<AndFold, 0>(arity);
+      return by_arity<AndFold, 0>(arity);
+    case Op::b_inv:
     case Op::b_nand:
-      return single ? nullptr : by_arity<AndFold, 1>(arity);
+      return by_arity<AndFold, 1>(arity);
     case Op::b_or:
-      return single ? nullptr : by_arity<OrFold, 0>(arity);
+      return by_arity<OrFold, 0>(arity);
     case Op::b_nor:
-      return single ? nullptr : by_arity<OrFold, 1>(arity);
+      return by_arity<OrFold, 1>(arity);
     case Op::b_xor:
-      return single ? nullptr : by_arity<XorFold, 0>(arity);
+      return by_arity<XorFold, 0>(arity);
     case Op::b_xnor:
-      return single ? nullptr : by_arity<XorFold, 1>(arity);
+      return by_arity<XorFold, 1>(arity);
     default:
       return nullptr;
   }
 }
+
+constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetric<1>, &symmetric<2>,
+                                                              &symmetric<3>, &symmetric<4>};
 
 }  // namespace
 
 DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
                        std::span<const std::uint32_t> nodes, std::span<const std::uint32_t> ranks)
     : net_(net), prog_(prog) {
-  for (std::uint32_t p = 0; p < nodes.size(); ++p) {
-    const auto args = net.args(VarId(nodes[p]));
-    const Kernel kernel = args.empty() ? nullptr : kernel_for(prog.op(nodes[p]), args.size());
-    // A by-program run mixes arities: each node reads its own argument list.
-    const auto arity = static_cast<std::uint32_t>(kernel == nullptr ? 0 : args.size());
-    if (runs_.empty() || runs_.back().kernel != kernel || runs_.back().arity != arity ||
-        runs_.back().rank != ranks[p]) {
-      const auto at = static_cast<std::uint32_t>(records_.size());
-      runs_.push_back({kernel, arity, ranks[p], at, at, 0});
+  // The table's bits leave kTableShift for the node: a wider network runs every gate by operation.
+  const bool tables = net.var_count() <= kNodeMask;
+  auto arity = [&](std::size_t p) {
+    return static_cast<unsigned>(net.args(VarId(nodes[p])).size());
+  };
+  auto op = [&](std::size_t p) { return prog.op(nodes[p]); };
+  std::vector<std::uint32_t> merged;  // positions
+  // A segment: one rank and arity. Its groups (one operation each) of kLongGroup nodes or more
+  // keep their operation's loop, which decodes no table; the shorter ones share one table run.
+  for (std::size_t p = 0, end = 0; p < nodes.size(); p = end) {
+    end = p;
+    while (end < nodes.size() && ranks[end] == ranks[p] && arity(end) == arity(p)) ++end;
+    const unsigned n = arity(p);
+    merged.clear();
+    std::size_t short_groups = 0;
+    for (std::size_t g = p, g_end = p; g < end; g = g_end) {
+      while (g_end < end && op(g_end) == op(g)) ++g_end;
+      if (tables && n != 0 && n <= kMaxSymmetric && symmetric_table(op(g), n) &&
+          g_end - g < kLongGroup) {
+        for (std::size_t k = g; k < g_end; ++k) merged.push_back(static_cast<std::uint32_t>(k));
+        ++short_groups;
+        continue;
+      }
+      for (std::size_t k = g; k < g_end; ++k)
+        append(nodes[k], ranks[k], n == 0 ? nullptr : by_operation(op(k), n), 0);
     }
-    records_.push_back(nodes[p]);
-    if (kernel != nullptr)
-      for (VarId a : args) records_.push_back(a.index());
-    runs_.back().end = static_cast<std::uint32_t>(records_.size());
-    ++runs_.back().nodes;
+    for (std::uint32_t k : merged)
+      if (short_groups > 1)
+        append(nodes[k], ranks[k], kSymmetric[n], *symmetric_table(op(k), n) << kTableShift);
+      else
+        append(nodes[k], ranks[k], by_operation(op(k), n), 0);
   }
+}
+
+void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel,
+                        std::uint32_t table) {
+  const auto args = net_.args(VarId(node));
+  // A by-program run mixes arities: each node reads its own argument list.
+  const auto arity = static_cast<std::uint32_t>(kernel == nullptr ? 0 : args.size());
+  if (runs_.empty() || runs_.back().kernel != kernel || runs_.back().arity != arity ||
+      runs_.back().rank != rank) {
+    const auto at = static_cast<std::uint32_t>(records_.size());
+    runs_.push_back({kernel, arity, rank, at, at, 0});
+  }
+  records_.push_back(node | table);
+  if (kernel != nullptr)
+    for (VarId a : args) records_.push_back(a.index());
+  runs_.back().end = static_cast<std::uint32_t>(records_.size());
+  ++runs_.back().nodes;
 }
 
 // Any other node: EvalProgram's own evaluation, the pending flag from its argument list.

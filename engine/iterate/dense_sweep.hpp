@@ -2,17 +2,19 @@
 // Private to engine/iterate: the levelized sweep (levelized_run.hpp) computed for every node of
 // the tact at once, for tacts where most nodes are pending anyway. A sparse sweep pays per event
 // for the branches it cannot predict: which node is next, which operation it has, whether its
-// value changed. Here every node is evaluated, in runs of one rank, operation and arity, each a
-// loop without those branches. A node that is not pending (none of its arguments changed in this
-// tact) recomputes the value it has, since the start solved the system; so every node commits what
-// it computes, and its pending flag only decides whether it counts an evaluation. The result
-// (state, change counts, evaluations, steps) is the sparse sweep's exactly; only the work differs.
+// value changed. Here every node is evaluated, in runs of one rank and arity (and mostly one
+// operation), each a loop without those branches. A node that is not pending (none of its arguments
+// changed in this tact) recomputes the value it has, since the start solved the system; so every
+// node commits what it computes, and its pending flag only decides whether it counts an evaluation.
+// The result (state, change counts, evaluations, steps) is the sparse sweep's exactly; only the
+// work differs.
 //
 // The change counts are the pending flags: a node's count is written (0 or 1) before any reader
 // reads it, since readers have higher ranks, and the caller raises the counts of the inputs and
 // registers that changed to 1 for the sweep.
 //
-// The nodes come in the sweep's order (by rank, and within a rank by operation and arity).
+// The nodes come in the sweep's order (by rank, and within a rank by arity and operation); within
+// a rank their order is free, since no node reads one of its own rank.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -39,6 +41,7 @@ class DenseSweep {
     std::uint64_t steps = 0;
   };
   void run(Tact& t) const;
+  std::size_t runs() const { return runs_.size(); }
 
   // A fixed loop over a run's records: (arity + 1) VarId indices each, the node then its
   // arguments. Returns how many nodes were pending. Chosen at construction.
@@ -54,6 +57,9 @@ class DenseSweep {
     std::uint32_t nodes;
   };
   std::uint64_t by_program(const Run& run, Tact& t) const;
+  // The node's record (its VarId index or'ed with its table, then its arguments) at the end of
+  // the last run, or of a new one when the kernel, the arity or the rank differ.
+  void append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table);
 
   const Network& net_;
   const EvalProgram& prog_;

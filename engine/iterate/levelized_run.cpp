@@ -80,7 +80,7 @@ void LevelizedRun::build_sweep() {
   node_at_.assign(nodes.size(), 0);
   for (std::size_t k = 0; k < nodes.size(); ++k) node_at_[k] = nodes[k].index();
   auto key = [&](std::uint32_t v) {
-    return std::tuple(rank_[v], prog_.op(v), net_.args(VarId(v)).size());
+    return std::tuple(rank_[v], net_.args(VarId(v)).size(), prog_.op(v));
   };
   std::stable_sort(node_at_.begin(), node_at_.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });

@@ -12,7 +12,7 @@
 // the nodes in rank order, each evaluated at most once; then the nodes are numbered by rank
 // (positions) and the pending set is a bitmap over positions, scanned upwards, instead of buckets.
 // It computes what the buckets would, step for step (a step is a rank), with a fraction of the
-// bookkeeping per event. Within a rank the nodes are grouped by operation and arity, which makes
+// bookkeeping per event. Within a rank the nodes are grouped by arity and operation, which makes
 // the evaluation's switch predictable. When most nodes are pending, the dense form
 // (dense_sweep.hpp) computes the same sweep without branches.
 #include <cstdint>

@@ -1,14 +1,16 @@
 // The dense form of the levelized sweep (engine/iterate/dense_sweep.hpp) against the sparse one
 // and against the buckets (the sweep turned off by an observer): every tact of random acyclic
-// .bench circuits with flip-flops, gates of arity 1 to 6 (each fixed loop, the run-time arity
-// loop and the generic path), with tacts that change every input and tacts that change one, so
-// that the adaptive form switches both ways.
+// .bench circuits with flip-flops, gates of arity 1 to 6 (each fixed loop, the table loops, the
+// run-time arity loop and the generic path), with tacts that change every input and tacts that
+// change one, so that the adaptive form switches both ways.
 #include <gtest/gtest.h>
 
 #include <random>
 #include <string>
 #include <vector>
 
+#include "engine/compiled/eval_program.hpp"
+#include "engine/iterate/dense_sweep.hpp"
 #include "engine/iterate/iterator.hpp"
 #include "engine/iterate/trace.hpp"
 #include "engine/simulate/simulator.hpp"
@@ -22,8 +24,10 @@ namespace {
 using test::levelized;
 
 // Inputs i0.., gates g0.. each reading earlier gates, inputs or flip-flop outputs q0.. (so the
-// combinational part is acyclic); a flip-flop latches every seventh gate.
-std::string random_bench(std::mt19937_64& rng, int inputs, int gates) {
+// combinational part is acyclic); a flip-flop latches every seventh gate. Deep circuits read mostly
+// recent signals, so that their ranks hold several short runs; wide ones read any signal and are
+// mostly two-input ands, so that a rank also holds groups long enough for their own loops.
+std::string random_bench(std::mt19937_64& rng, int inputs, int gates, bool wide) {
   static const char* const kKinds[] = {"AND", "NAND", "OR", "NOR", "XOR", "XNOR"};
   std::string text;
   std::vector<std::string> signals;
@@ -34,14 +38,17 @@ std::string random_bench(std::mt19937_64& rng, int inputs, int gates) {
   const int dffs = gates / 7;
   for (int d = 0; d < dffs; ++d) signals.push_back("q" + std::to_string(d));
   for (int g = 0; g < gates; ++g) {
-    const int arity = static_cast<int>(rng() % 6) + 1;
-    std::string kind = arity == 1 ? (rng() % 2 ? "NOT" : "BUFF") : kKinds[rng() % 6];
+    const bool common = wide && rng() % 3 != 0;
+    const int arity = common ? 2 : static_cast<int>(rng() % 6) + 1;
+    std::string kind = common       ? "AND"
+                       : arity == 1 ? (rng() % 2 ? "NOT" : "BUFF")
+                                    : kKinds[rng() % 6];
     std::string line = "g" + std::to_string(g) + " = " + kind + "(";
     for (int a = 0; a < arity; ++a) {
       // Mostly recent signals, so that the circuit is deep and its ranks hold several runs.
       const std::size_t back = std::min<std::size_t>(signals.size(), 12);
       const std::size_t k =
-          rng() % 3 == 0 ? rng() % signals.size() : signals.size() - 1 - rng() % back;
+          wide || rng() % 3 == 0 ? rng() % signals.size() : signals.size() - 1 - rng() % back;
       line += (a ? ", " : "") + signals[k];
     }
     text += line + ")\n";
@@ -59,46 +66,97 @@ IterationOptions with_form(SweepForm form) {
   return o;
 }
 
-TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
-  std::mt19937_64 rng(20261212);
+// Every tact of one circuit, against the buckets: state, steps, evaluations and change counts.
+void expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& rng, int trial) {
   test::SilentObserver silent;
   IterationOptions observed;
   observed.observer = &silent;
-  int dense_tacts_compared = 0;
+  Network net = test::parse_or_fail(bench, "bench");
+  Simulator buckets(net, levelized(net), observed);
+  std::vector<Simulator> sweeps;
+  sweeps.reserve(3);
+  for (SweepForm f : {SweepForm::sparse, SweepForm::dense, SweepForm::adaptive})
+    sweeps.emplace_back(net, levelized(net), with_form(f));
+  ASSERT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());
+  std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
+  for (int t = 0; t < 30; ++t) {
+    // Busy tacts (every input drawn) and quiet ones (one input flipped).
+    if (t % 10 < 5) {
+      for (Value& v : in) v = rng() % 2;
+    } else {
+      in[rng() % in.size()] ^= 1;
+    }
+    const IterationResult& want = buckets.settle(in);
+    ASSERT_EQ(want.status, IterationStatus::solved);
+    for (Simulator& s : sweeps) {
+      const IterationResult& got = s.settle(in);
+      ASSERT_EQ(got.status, IterationStatus::solved);
+      ASSERT_EQ(got.state, want.state) << "trial " << trial << " tact " << t;
+      ASSERT_EQ(got.steps, want.steps) << "trial " << trial << " tact " << t;
+      ASSERT_EQ(got.evaluations, want.evaluations) << "trial " << trial << " tact " << t;
+      ASSERT_EQ(got.changes, want.changes) << "trial " << trial << " tact " << t;
+      ASSERT_TRUE(s.clock());
+    }
+    ASSERT_TRUE(buckets.clock());
+  }
+}
+
+TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
+  std::mt19937_64 rng(20261212);
   for (int trial = 0; trial < 40; ++trial) {
     const int inputs = 2 + static_cast<int>(rng() % 10);
-    Network net =
-        test::parse_or_fail(random_bench(rng, inputs, 20 + static_cast<int>(rng() % 200)), "bench");
-    Simulator buckets(net, levelized(net), observed);
-    std::vector<Simulator> sweeps;
-    sweeps.reserve(3);
-    for (SweepForm f : {SweepForm::sparse, SweepForm::dense, SweepForm::adaptive})
-      sweeps.emplace_back(net, levelized(net), with_form(f));
-    ASSERT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());
-    std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
-    for (int t = 0; t < 30; ++t) {
-      // Busy tacts (every input drawn) and quiet ones (one input flipped).
-      if (t % 10 < 5) {
-        for (Value& v : in) v = rng() % 2;
-      } else {
-        in[rng() % in.size()] ^= 1;
-      }
-      const IterationResult& want = buckets.settle(in);
-      ASSERT_EQ(want.status, IterationStatus::solved);
-      for (Simulator& s : sweeps) {
-        const IterationResult& got = s.settle(in);
-        ASSERT_EQ(got.status, IterationStatus::solved);
-        ASSERT_EQ(got.state, want.state) << "trial " << trial << " tact " << t;
-        ASSERT_EQ(got.steps, want.steps) << "trial " << trial << " tact " << t;
-        ASSERT_EQ(got.evaluations, want.evaluations) << "trial " << trial << " tact " << t;
-        ASSERT_EQ(got.changes, want.changes) << "trial " << trial << " tact " << t;
-        ASSERT_TRUE(s.clock());
-      }
-      ASSERT_TRUE(buckets.clock());
-      ++dense_tacts_compared;
+    const bool wide = trial % 4 == 3;
+    const int gates =
+        wide ? 300 + static_cast<int>(rng() % 300) : 20 + static_cast<int>(rng() % 200);
+    expect_forms_agree(random_bench(rng, inputs, gates, wide), inputs, rng, trial);
+    if (HasFatalFailure()) return;
+  }
+}
+
+// Rank 1 holds a not, the two-input ands (16: a group long enough for the and loop; 15: not), an
+// or, a nor and an xor; rank 2 a nand. Short groups of one rank and arity share a table run unless
+// one group is alone; each run's nodes are then computed right, whatever their loop.
+TEST(DenseSweep, ShortGroupsShareATableRun) {
+  for (const int ands : {16, 15}) {
+    std::string text = "INPUT(a)\nINPUT(b)\nINPUT(c)\nOUTPUT(z)\ni = NOT(a)\n";
+    static const char* const kPairs[] = {"a, b", "b, c", "a, c"};
+    for (int k = 0; k < ands; ++k)
+      text += "g" + std::to_string(k) + " = AND(" + kPairs[k % 3] + ")\n";
+    text += "o = OR(a, c)\nn = NOR(b, c)\nx = XOR(a, b)\nz = NAND(o, n)\n";
+    Network net = test::parse_or_fail(text, "bench");
+    const EvalProgram prog(net);
+    // The sweep's order: by rank, then arity, then operation.
+    std::vector<std::uint32_t> nodes{net.find("i")->index()};
+    for (int k = 0; k < ands; ++k) nodes.push_back(net.find("g" + std::to_string(k))->index());
+    for (const char* name : {"o", "n", "x", "z"}) nodes.push_back(net.find(name)->index());
+    std::vector<std::uint32_t> ranks(nodes.size(), 1);
+    ranks.back() = 2;
+    const DenseSweep sweep(net, prog, nodes, ranks);
+    // 16: not | 16 ands | or nor xor (table) | nand. 15: not | 15 ands, or, nor, xor | nand.
+    EXPECT_EQ(sweep.runs(), ands == 16 ? 4u : 3u) << ands << " ands";
+    for (Value bits = 0; bits < 8; ++bits) {
+      State state = net.first_state();
+      const Value a = bits & 1, b = (bits >> 1) & 1, c = bits >> 2;
+      state[net.find("a")->index()] = a;
+      state[net.find("b")->index()] = b;
+      state[net.find("c")->index()] = c;
+      std::vector<std::uint32_t> changes(net.var_count(), 0);
+      std::vector<Value> scratch(net.max_arity());
+      DenseSweep::Tact t{state.data(), changes.data(), true, scratch.data()};
+      sweep.run(t);
+      EXPECT_EQ(t.evaluations, nodes.size());
+      EXPECT_EQ(t.steps, 2u);
+      const Value pairs[] = {a & b, b & c, a & c};
+      for (int k = 0; k < ands; ++k)
+        EXPECT_EQ(state[net.find("g" + std::to_string(k))->index()], pairs[k % 3]) << bits;
+      const Value o = a | c, n = 1 ^ (b | c);
+      EXPECT_EQ(state[net.find("i")->index()], 1 ^ a) << bits;
+      EXPECT_EQ(state[net.find("o")->index()], o) << bits;
+      EXPECT_EQ(state[net.find("n")->index()], n) << bits;
+      EXPECT_EQ(state[net.find("x")->index()], a ^ b) << bits;
+      EXPECT_EQ(state[net.find("z")->index()], 1 ^ (o & n)) << bits;
     }
   }
-  EXPECT_EQ(dense_tacts_compared, 40 * 30);
 }
 
 // A hand-checked tact: y = NAND(a, b), z = NOR(y, c), w = XOR(a, b, c); only c changes, so the
