@@ -15,10 +15,17 @@ using Op = EvalProgram::Op;
 // committing only what changed (a conditional store) compiled to a branch that the values decide,
 // mispredicted for about every other node (c7552: 228 ms before, 87 ms after, perf stat).
 // Everything the loop reads comes in arguments, so it stays in registers.
+// A one-argument gate (buf, inv, or a one-argument and, or, xor or complement) is a bijection of
+// its argument's 0/1: once the start solved the system, and the flags of the inputs and registers
+// name those that took new values, its value changed exactly when its argument's did. That spares
+// the load of its old value (run --passes 20: c7552 4.29 to 4.10 us per vector, s5378 3.35 to 3.11
+// us per tact).
 template <class Fold, Value kFlip, unsigned kArity>
 std::uint64_t fixed(const std::uint32_t* rec, const std::uint32_t* const end,
-                    const std::uint32_t arity, Value* const state, std::uint32_t* const changes) {
+                    const std::uint32_t arity, const bool from_solution, Value* const state,
+                    std::uint32_t* const changes) {
   const std::uint32_t n = kArity != 0 ? kArity : arity;
+  const bool follows_argument = kArity == 1 && from_solution;
   std::uint64_t pending_nodes = 0;
 #pragma GCC unroll 4
   for (; rec != end; rec += n + 1) {
@@ -31,7 +38,7 @@ std::uint64_t fixed(const std::uint32_t* rec, const std::uint32_t* const end,
     }
     x ^= kFlip;
     const std::uint32_t v = rec[0];
-    const auto c = static_cast<std::uint32_t>(x != state[v]);
+    const auto c = follows_argument ? pending : static_cast<std::uint32_t>(x != state[v]);
     state[v] = x;
     changes[v] = c;
     pending_nodes += pending;
@@ -54,7 +61,7 @@ constexpr std::size_t kLongGroup = 16;
 
 template <unsigned kArity>
 std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end, std::uint32_t,
-                        Value* const state, std::uint32_t* const changes) {
+                        bool, Value* const state, std::uint32_t* const changes) {
   std::uint64_t pending_nodes = 0;
 #pragma GCC unroll 4
   for (; rec != end; rec += kArity + 1) {
@@ -219,7 +226,7 @@ void DenseSweep::run(Tact& t) const {
   std::uint32_t last_rank = 0;
   for (const Run& run : runs_) {
     std::uint64_t e = run.kernel != nullptr ? run.kernel(records + run.begin, records + run.end,
-                                                         run.arity, t.state, t.changes)
+                                                         run.arity, !t.all, t.state, t.changes)
                                             : by_program(run, t);
     if (t.all) e = run.nodes;
     t.evaluations += e;

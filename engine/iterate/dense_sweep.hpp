@@ -44,9 +44,11 @@ class DenseSweep {
   std::size_t runs() const { return runs_.size(); }
 
   // A fixed loop over a run's records: (arity + 1) VarId indices each, the node then its
-  // arguments. Returns how many nodes were pending. Chosen at construction.
+  // arguments. Returns how many nodes were pending. Chosen at construction. from_solution: the
+  // tact is not `all`, so the start solved the system and the flags are exact.
   using Kernel = std::uint64_t (*)(const std::uint32_t* rec, const std::uint32_t* end,
-                                   std::uint32_t arity, Value* state, std::uint32_t* changes);
+                                   std::uint32_t arity, bool from_solution, Value* state,
+                                   std::uint32_t* changes);
 
  private:
   struct Run {
