@@ -16,7 +16,9 @@ stimulus (../shared/peers/gen_stim.py, SHA-256 checked against the csv) and chec
             --streams S on a stimulus of S x N lines (gen_stim.py -n S*N, same seed): stream 0
             is the peers' stimulus, so its checksum must be the csv's; the rate counts S x N
             cycles.
-  icarus    `vvp -n sim.vvp` against `+N=1`, start-up subtracted (as run_peers.sh).
+  icarus    `vvp -n sim.vvp +PASSES=K` against `+N=1`, start-up subtracted (as run_peers.sh),
+            over K x N - 1 vectors, K so that the difference is at least --min-sec (run_peers.sh
+            runs one pass: 0.1 s for c432, within the start-up's jitter).
   verilator `verilator --cc --exe --build -O3` with ../shared/peers/vmain.cpp (as run_peers.sh
             "vc"), its own timing of the vector loop (SIMCPU over PASSES).
 
@@ -211,14 +213,19 @@ class Circuit:
         return streams * self.n * passes / j["sim_cpu_s"]
 
     def measure_icarus(self, r):
-        full, rc, text = run_timed(["vvp", "-n", "sim.vvp"], self.d,
-                                   os.path.join(self.d, "iv_%d" % r))
-        if rc != 0:
-            raise RuntimeError("vvp failed")
-        self.check("icarus", peer_checksum(text)[0])
         start, _, _ = run_timed(["vvp", "-n", "sim.vvp", "+N=1"], self.d,
                                 os.path.join(self.d, "iv1_%d" % r))
-        return (self.n - 1) / (full - start) if full > start else None
+        passes = 1
+        while True:
+            full, rc, text = run_timed(["vvp", "-n", "sim.vvp", "+PASSES=%d" % passes], self.d,
+                                       os.path.join(self.d, "iv_%d" % r))
+            if rc != 0:
+                raise RuntimeError("vvp failed")
+            self.check("icarus", peer_checksum(text)[0])
+            if passes > 1 or full - start >= self.a.min_sec:
+                break
+            passes = int(self.a.min_sec / max(full - start, 1e-3)) + 1
+        return (passes * self.n - 1) / (full - start) if full > start else None
 
     def measure_verilator(self, r):
         _, rc, text = run_timed(["./vcc/vdut", "stim.txt", "-1", str(self.a.min_sec)], self.d,
@@ -291,9 +298,9 @@ def report(a, circuits, started, loads):
         "- command (in %s): `%s`" % (ROOT, shlex.join([os.path.relpath(sys.argv[0], ROOT)]
                                                        + sys.argv[1:])),
         "",
-        "vec/s: Icarus = (N - 1) / (CPU s of the full run - CPU s of the 1-vector run); scalar "
-        "the same over K passes of the N vectors (--passes K, each from reset), K x N - 1 "
-        "vectors taking at least %.1f s; parallel and Verilator = vectors / the CPU s of their own timed "
+        "vec/s: Icarus and scalar = (K x N - 1) / (CPU s of a run of K passes of the N vectors "
+        "- CPU s of a 1-vector run), K so that the difference is at least %.1f s (Icarus "
+        "+PASSES=K, continuing; mvlsim --passes K, each from reset); parallel and Verilator = vectors / the CPU s of their own timed "
         "vector loop, repeated for at least %.1f s (Verilator's vmain.cpp; mvlsim --passes). "
         "Sequential circuits, parallel x%d: %d independent streams of N cycles at once, cycles/s "
         "of all of them (stream 0 is the peers' stimulus). Medians of %d runs. "
