@@ -75,6 +75,11 @@ class Network {
     return {fanout_ids_.data() + fanout_begin_[v.index()],
             fanout_ids_.data() + fanout_begin_[v.index() + 1]};
   }
+  // Every equation's arguments in one array, of which args(v) is a slice; and the offsets of the
+  // fanout lists, var_count()+1 of them (fanout(v) is from the v-th to the next). For compiled
+  // forms that index the Network's arrays instead of holding copies.
+  std::span<const VarId> all_args() const { return arg_ids_; }
+  std::span<const std::uint32_t> fanout_offsets() const { return fanout_begin_; }
   std::size_t max_arity() const { return max_arity_; }
   // The node's block may refuse its arguments (Block::may_fail): check failure() after eval.
   bool may_fail(VarId node) const { return may_fail_[node.index()] != 0; }

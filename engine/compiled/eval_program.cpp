@@ -53,16 +53,15 @@ std::uint64_t hash_table(const std::vector<Value>& t) {
 
 }  // namespace
 
-EvalProgram::EvalProgram(const Network& net) : net_(&net) {
+EvalProgram::EvalProgram(const Network& net) : net_(&net), args_(net.all_args().data()) {
   const std::size_t vars = net.var_count();
   instr_.resize(vars);
   std::uint64_t budget = kMaxTotalTableEntries;
   auto compile = [&](VarId v) {
     Instr& in = instr_[v.index()];
     const auto a = net.args(v);
-    in.arg_begin = static_cast<std::uint32_t>(args_.size());
+    in.arg_begin = static_cast<std::uint32_t>(a.data() - args_);
     in.arity = static_cast<std::uint32_t>(std::min<std::size_t>(a.size(), kMaxArity));
-    for (VarId x : a) args_.push_back(x.index());
     if (a.size() > kMaxArity) return;  // beyond the instruction's field: the call
     if (net.may_fail(v)) return;       // failure() must see every evaluation: keep the call
     if (net.block(v).memory_words() != 0) return;  // a memory: clocked by the Simulator itself

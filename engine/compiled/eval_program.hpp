@@ -1,7 +1,7 @@
 #pragma once
 // The equations of a Network compiled for the hot loop of an iteration: per node one instruction
-// (an opcode, its arguments as VarId indices in one flat array), evaluated by a switch instead of
-// a virtual call.
+// (an opcode, where its arguments start in the Network's argument array), evaluated by a switch
+// instead of a virtual call.
 //   - A block whose Block::bool_form() names a Boolean function is run by the engine's own code
 //     for that function over binary codes or Verilog four-state codes.
 //   - Any other block that cannot refuse its arguments and whose argument domains have a small
@@ -56,37 +56,37 @@ class EvalProgram {
   // Inlined into the iteration's inner loop: the call would cost as much as most gates.
   [[gnu::always_inline]] Value eval(std::uint32_t node, const Value* state, Value* scratch) const {
     const Instr& in = instr_[node];
-    const std::uint32_t* a = args_.data() + in.arg_begin;
+    const VarId* a = args_ + in.arg_begin;
     const std::uint32_t n = in.arity;
     switch (in.op) {
       case Op::b_buf:
-        return state[a[0]];
+        return state[a[0].index()];
       case Op::b_inv:
-        return state[a[0]] ^ 1;
+        return state[a[0].index()] ^ 1;
       case Op::b_and:
       case Op::b_nand: {
         Value acc = 1;
-        for (std::uint32_t i = 0; i < n; ++i) acc &= state[a[i]];
+        for (std::uint32_t i = 0; i < n; ++i) acc &= state[a[i].index()];
         return in.op == Op::b_and ? acc : acc ^ 1;
       }
       case Op::b_or:
       case Op::b_nor: {
         Value acc = 0;
-        for (std::uint32_t i = 0; i < n; ++i) acc |= state[a[i]];
+        for (std::uint32_t i = 0; i < n; ++i) acc |= state[a[i].index()];
         return in.op == Op::b_or ? acc : acc ^ 1;
       }
       case Op::b_xor:
       case Op::b_xnor: {
         Value acc = 0;
-        for (std::uint32_t i = 0; i < n; ++i) acc ^= state[a[i]];
+        for (std::uint32_t i = 0; i < n; ++i) acc ^= state[a[i].index()];
         return in.op == Op::b_xor ? acc : acc ^ 1;
       }
       case Op::q_buf: {
-        const Value x = state[a[0]];
+        const Value x = state[a[0].index()];
         return x >= 2 ? 2 : x;
       }
       case Op::q_inv: {
-        const Value x = state[a[0]];
+        const Value x = state[a[0].index()];
         return x >= 2 ? 2 : x ^ 1;
       }
       case Op::q_and:
@@ -94,7 +94,7 @@ class EvalProgram {
         // Kleene: any 0 decides; else any unknown (x or z) gives x.
         bool zero = false, unknown = false;
         for (std::uint32_t i = 0; i < n; ++i) {
-          const Value x = state[a[i]];
+          const Value x = state[a[i].index()];
           zero |= x == 0;
           unknown |= x >= 2;
         }
@@ -105,7 +105,7 @@ class EvalProgram {
       case Op::q_nor: {
         bool one = false, unknown = false;
         for (std::uint32_t i = 0; i < n; ++i) {
-          const Value x = state[a[i]];
+          const Value x = state[a[i].index()];
           one |= x == 1;
           unknown |= x >= 2;
         }
@@ -117,7 +117,7 @@ class EvalProgram {
         Value acc = 0;
         bool unknown = false;
         for (std::uint32_t i = 0; i < n; ++i) {
-          const Value x = state[a[i]];
+          const Value x = state[a[i].index()];
           unknown |= x >= 2;
           acc ^= x & 1;
         }
@@ -127,7 +127,7 @@ class EvalProgram {
       case Op::table: {
         const Value* const t = tables_.data() + in.aux;  // the weights, then the entries
         std::uint64_t index = 0;
-        for (std::uint32_t i = 0; i < n; ++i) index += state[a[i]] * t[i];
+        for (std::uint32_t i = 0; i < n; ++i) index += state[a[i].index()] * t[i];
         return t[n + index];
       }
       case Op::call:
@@ -145,7 +145,7 @@ class EvalProgram {
  private:
   static constexpr std::uint32_t kMaxArity = (1u << 24) - 1;  // Instr::arity's field
   struct Instr {
-    std::uint32_t arg_begin = 0;  // into args_
+    std::uint32_t arg_begin = 0;  // into args_, the Network's own array
     std::uint32_t arity : 24 = 0;
     Op op : 8 = Op::call;
     std::uint32_t aux = 0;  // table: offset into tables_
@@ -154,8 +154,8 @@ class EvalProgram {
   std::uint32_t store_table(std::vector<Value>&& table);
 
   const Network* net_;
-  std::vector<Instr> instr_;         // by VarId index (inputs and registers: call, unused)
-  std::vector<std::uint32_t> args_;  // argument VarId indices, by instruction
+  std::vector<Instr> instr_;  // by VarId index (inputs and registers: call, unused)
+  const VarId* args_;         // Network::all_args(): shared, not copied
   // Per table: the mixed-radix weight of each argument, then the entries (one block, stored once
   // for every node with the same weights and entries).
   std::vector<Value> tables_;

@@ -42,8 +42,8 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
   scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
   touched_.assign(vars, 0);
   build_sweep();
-  // The sweep needs none of the buckets (nor the ranks by VarId, now in its positions): 9 bytes
-  // per variable less.
+  // The sweep needs none of the buckets (nor the ranks by VarId: rank_end_ has what it needs): 9
+  // bytes per variable less.
   if (sweep_) {
     rank_ = {};
     return;
@@ -84,20 +84,21 @@ void LevelizedRun::build_sweep() {
   };
   std::stable_sort(node_at_.begin(), node_at_.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-  rank_at_.resize(node_at_.size());
+  std::vector<std::uint32_t> rank_at(node_at_.size());
   std::vector<std::uint32_t> pos(net_.var_count(), 0);
   for (std::uint32_t p = 0; p < node_at_.size(); ++p) {
     pos[node_at_[p]] = p;
-    rank_at_[p] = rank_[node_at_[p]];
+    rank_at[p] = rank_[node_at_[p]];
+    if (p + 1 == node_at_.size() || rank_[node_at_[p + 1]] != rank_at[p])
+      rank_end_.push_back(p + 1);
   }
-  fan_begin_.assign(net_.var_count() + 1, 0);
-  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
-    const auto readers = net_.fanout(VarId(v));
-    fan_begin_[v + 1] = fan_begin_[v] + static_cast<std::uint32_t>(readers.size());
-    for (VarId f : readers) fan_pos_.push_back(pos[f.index()]);
-  }
+  // In the Network's fanout order, so that its offsets index these lists too.
+  const auto offsets = net_.fanout_offsets();
+  fan_pos_.reserve(offsets.empty() ? 0 : offsets.back());
+  for (std::uint32_t v = 0; v < net_.var_count(); ++v)
+    for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
   sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
-  dense_.emplace(net_, prog_, node_at_, rank_at_);
+  dense_.emplace(net_, prog_, node_at_, rank_at);
 }
 
 // A dense node costs about 22 instructions and no mispredicted branch, a sparse event 45 to 60
@@ -140,8 +141,9 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   if (changed == nullptr) {
     for (std::size_t p = 0; p < node_at_.size(); ++p) bits[p >> 6] |= std::uint64_t{1} << (p & 63);
   } else {
+    const auto offsets = net_.fanout_offsets();
     for (VarId v : *changed)
-      for (std::uint32_t k = fan_begin_[v.index()]; k < fan_begin_[v.index() + 1]; ++k)
+      for (std::uint32_t k = offsets[v.index()]; k < offsets[v.index() + 1]; ++k)
         bits[fan_pos_[k] >> 6] |= std::uint64_t{1} << (fan_pos_[k] & 63);
   }
   // Everything the loop reads is hoisted into locals: the stores into the state would otherwise
@@ -150,13 +152,14 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   Value* const scratch = scratch_.data();
   std::uint32_t* const changes = r.changes.data();
   const std::uint32_t* const node_at = node_at_.data();
-  const std::uint32_t* const rank_at = rank_at_.data();
-  const std::uint32_t* const fan_begin = fan_begin_.data();
+  const std::uint32_t* const rank_end = rank_end_.data();
+  const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
   const std::uint32_t* const fan_pos = fan_pos_.data();
   std::size_t touched = touched_count_;
   std::uint32_t* const touched_at = touched_.data();
   std::uint64_t evaluations = 0, steps = 0;
-  std::uint32_t rank = 0;
+  std::uint32_t rank = 0;         // into rank_end_: the rank of the last step
+  std::uint32_t end_of_rank = 0;  // its rank_end_, 0 before the first step
   // Readers sit at higher positions than what they read, so one upward scan settles the tact.
   for (std::size_t w = 0; w < words; ++w) {
     std::uint64_t word = bits[w];
@@ -167,8 +170,11 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
       word &= word - 1;
       const std::uint32_t v = node_at[p];
       ++evaluations;
-      steps += rank_at[p] != rank;
-      rank = rank_at[p];
+      if (p >= end_of_rank) {  // the first evaluation of a higher rank: a step
+        ++steps;
+        while (rank_end[rank] <= p) ++rank;
+        end_of_rank = rank_end[rank];
+      }
       const Value x = prog_.eval(v, state, scratch);
       if (x == state[v]) continue;
       state[v] = x;

@@ -88,10 +88,10 @@ class LevelizedRun {
   std::size_t touched_count_ = 0;
   // The sweep (empty when it does not apply): positions in rank order.
   bool sweep_ = false;
-  std::vector<std::uint32_t> node_at_;     // by position: the node's VarId index
-  std::vector<std::uint32_t> rank_at_;     // by position
-  std::vector<std::uint32_t> fan_begin_;   // by VarId index, var_count()+1 entries
-  std::vector<std::uint32_t> fan_pos_;     // the positions of each variable's readers
+  std::vector<std::uint32_t> node_at_;   // by position: the node's VarId index
+  std::vector<std::uint32_t> rank_end_;  // by rank, in order: the position after its last node
+  // The positions of each variable's readers, at the Network's fanout offsets.
+  std::vector<std::uint32_t> fan_pos_;
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   std::optional<DenseSweep> dense_;
   std::uint64_t last_evaluations_ = 0;  // of the previous sweep
