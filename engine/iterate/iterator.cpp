@@ -60,6 +60,7 @@ Iterator::Iterator(const Network& net, Trace trace, IterationOptions options)
   scratch_.resize(std::max<std::size_t>(net_.max_arity(), 1));
   if (levelized) {
     levelized_ = std::make_unique<LevelizedRun>(net_, trace_.ranks(), options_);
+    trace_.release_levelized_schedule();
     return;
   }
   next_.resize(widest);

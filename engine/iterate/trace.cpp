@@ -53,6 +53,12 @@ Trace Trace::levelized(const Network& net, const Structure& structure) {
   return t;
 }
 
+void Trace::release_levelized_schedule() {
+  if (kind_ != TraceKind::levelized) return;
+  period_ = {};
+  ranks_ = {};
+}
+
 Trace Trace::steps(std::vector<std::vector<VarId>> period) {
   return Trace(TraceKind::explicit_steps, std::move(period));
 }

@@ -59,6 +59,9 @@ class Trace {
   // Levelized trace: the rank of every variable's equation by VarId (0 for inputs and
   // registers). Empty for the other traces.
   const std::vector<std::uint32_t>& ranks() const { return ranks_; }
+  // Frees a levelized trace's first step and ranks (8 bytes per variable) once an Iterator's run
+  // holds what it needs of them; the kind and describe() stay. Nothing for another trace.
+  void release_levelized_schedule();
   // "simple", "event", "levelized", "seidel", "ranked" or "{x3}{x4,x5}{x6}".
   std::string describe(const Network& net) const;
 
