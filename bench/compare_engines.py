@@ -22,7 +22,7 @@ stimulus (../shared/peers/gen_stim.py, SHA-256 checked against the csv) and chec
   verilator `verilator --cc --exe --build -O3` with ../shared/peers/vmain.cpp (as run_peers.sh
             "vc"), its own timing of the vector loop (SIMCPU over PASSES).
 
-Every figure is the median of --repeat runs. Every checksum is compared with the csv's; a
+Every figure is the median of --repeat rounds, each round measuring every circuit in turn. Every checksum is compared with the csv's; a
 mismatch makes the exit status 1. The report (--out, default bench/results.md) is generated,
 never edited: date, machine, versions, command, the table with the ratios the issue asks for.
 --callgrind adds the instruction counts (valgrind --tool=callgrind) of one scalar and one
@@ -57,7 +57,8 @@ def parse_args():
                                                        os.path.join(ROOT, "..", "shared")))
     ap.add_argument("--mvlsim", default=os.path.join(ROOT, "build-release", "bin", "mvlsim"))
     ap.add_argument("--circuits", help="comma-separated subset [every csv circuit]")
-    ap.add_argument("--repeat", type=int, default=3, help="runs per figure, median kept [3]")
+    ap.add_argument("--repeat", type=int, default=5,
+                    help="rounds over every circuit; each figure is the median of its rounds [5]")
     ap.add_argument("--streams", type=int, default=64,
                     help="parallel streams for the sequential circuits [64]")
     ap.add_argument("--method", default="", help="scalar trace (--method), [mvlsim's default]")
@@ -123,7 +124,8 @@ class Circuit:
         self.seq = int(row["flops"]) > 0
         self.d = os.path.join(a.work, self.c)
         self.errors = []
-        self.rate = {}       # tool -> vectors (cycles) per second
+        self.samples = {}    # tool -> the rate of each round
+        self.rate = {}       # tool -> vectors (cycles) per second: the median
         self.checks = {}     # tool -> checksum equal
         self.instr = {}      # tool -> callgrind instructions per vector
 
@@ -251,7 +253,7 @@ class Circuit:
         if None not in counts:
             self.instr[tool] = (counts[0] - counts[1]) / (self.n - 1)
 
-    def measure(self):
+    def tools(self):
         a = self.a
         tools = [("scalar", self.measure_scalar), ("parallel", lambda r: self.measure_parallel(1, r))]
         if self.seq:
@@ -260,15 +262,18 @@ class Circuit:
             tools.append(("icarus", self.measure_icarus))
         if not a.no_verilator:
             tools.append(("verilator", self.measure_verilator))
-        samples = {t: [] for t, _ in tools}
-        for r in range(a.repeat):
-            for t, f in tools:  # interleaved, so that a change of load hits every tool
-                v = f(r)
-                if v is not None:
-                    samples[t].append(v)
-        for t, _ in tools:
-            self.rate[t] = statistics.median(samples[t]) if samples[t] else None
-        if a.callgrind and shutil.which("valgrind"):
+        return tools
+
+    def measure_round(self, r):
+        for t, f in self.tools():  # interleaved, so that a change of load hits every tool
+            v = f(r)
+            if v is not None:
+                self.samples.setdefault(t, []).append(v)
+
+    def finish(self):
+        for t, _ in self.tools():
+            self.rate[t] = statistics.median(self.samples[t]) if self.samples.get(t) else None
+        if self.a.callgrind and shutil.which("valgrind"):
             for t in ("scalar", "parallel"):
                 self.callgrind(t)
 
@@ -303,7 +308,7 @@ def report(a, circuits, started, loads):
         "+PASSES=K, continuing; mvlsim --passes K, each from reset); parallel and Verilator = vectors / the CPU s of their own timed "
         "vector loop, repeated for at least %.1f s (Verilator's vmain.cpp; mvlsim --passes). "
         "Sequential circuits, parallel x%d: %d independent streams of N cycles at once, cycles/s "
-        "of all of them (stream 0 is the peers' stimulus). Medians of %d runs. "
+        "of all of them (stream 0 is the peers' stimulus). Medians of %d rounds, each over every circuit. "
         "Targets (issue 6): scalar >= 30 x Icarus (100 x on c6288, c7552); parallel >= 3 x "
         "Verilator on the combinational circuits (5 x on c6288)."
         % (a.min_sec, a.min_sec, a.streams, a.streams, a.repeat),
@@ -361,17 +366,30 @@ def main():
     status = 0
     for row in rows:
         c = Circuit(a, row)
-        log("=== %s" % c.c)
+        log("=== %s: prepare" % c.c)
         try:
             c.prepare()
-            c.measure()
         except (RuntimeError, OSError, KeyError, ValueError) as e:
             c.errors.append(str(e))
+        circuits.append(c)
+    # Round after round over every circuit: a slow spell of a shared machine (minutes, seen to
+    # slow one tool by 40% and not another) then spoils one sample of a circuit, not its median.
+    for r in range(a.repeat):
+        for c in circuits:
+            if c.errors:
+                continue
+            log("=== %s: round %d of %d" % (c.c, r + 1, a.repeat))
+            try:
+                c.measure_round(r)
+            except (RuntimeError, OSError, KeyError, ValueError) as e:
+                c.errors.append(str(e))
+    for c in circuits:
+        if not c.errors:
+            c.finish()
         if c.errors:
             status = 1
-            log("  " + "; ".join(c.errors))
-        log("  " + ", ".join("%s %s" % (t, sig3(v)) for t, v in c.rate.items()))
-        circuits.append(c)
+            log("%s: %s" % (c.c, "; ".join(c.errors)))
+        log("%s: %s" % (c.c, ", ".join("%s %s" % (t, sig3(v)) for t, v in c.rate.items())))
     load1 = " ".join(open("/proc/loadavg").read().split()[:3])
     text = report(a, circuits, started, (load0, load1))
     with open(a.out, "w") as f:
