@@ -28,7 +28,7 @@ using test::levelized;
 // recent signals, so that their ranks hold several short runs; wide ones read any signal and are
 // mostly two-input ands, so that a rank also holds groups long enough for their own loops.
 std::string random_bench(std::mt19937_64& rng, int inputs, int gates, bool wide) {
-  static const char* const kKinds[] = {"AND", "NAND", "OR", "NOR", "XOR", "XNOR"};
+  static constexpr const char* kKinds[] = {"AND", "NAND", "OR", "NOR", "XOR", "XNOR"};
   std::string text;
   std::vector<std::string> signals;
   for (int i = 0; i < inputs; ++i) {
@@ -119,7 +119,7 @@ TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
 TEST(DenseSweep, ShortGroupsShareATableRun) {
   for (const int ands : {16, 15}) {
     std::string text = "INPUT(a)\nINPUT(b)\nINPUT(c)\nOUTPUT(z)\ni = NOT(a)\n";
-    static const char* const kPairs[] = {"a, b", "b, c", "a, c"};
+    static constexpr const char* kPairs[] = {"a, b", "b, c", "a, c"};
     for (int k = 0; k < ands; ++k)
       text += "g" + std::to_string(k) + " = AND(" + kPairs[k % 3] + ")\n";
     text += "o = OR(a, c)\nn = NOR(b, c)\nx = XOR(a, b)\nz = NAND(o, n)\n";
