@@ -222,20 +222,28 @@ std::uint64_t DenseSweep::by_program(const Run& run, Tact& t) const {
 }
 
 void DenseSweep::run(Tact& t) const {
+  // In locals: the kernels are called through a pointer, so the compiler would otherwise store
+  // and reload t's fields around every run.
   const std::uint32_t* const records = records_.data();
+  const bool all = t.all;
+  Value* const state = t.state;
+  std::uint32_t* const changes = t.changes;
+  std::uint64_t evaluations = 0, steps = 0;
   std::uint32_t last_rank = 0;
   for (const Run& run : runs_) {
     std::uint64_t e = run.kernel != nullptr ? run.kernel(records + run.begin, records + run.end,
-                                                         run.arity, !t.all, t.state, t.changes)
+                                                         run.arity, !all, state, changes)
                                             : by_program(run, t);
-    if (t.all) e = run.nodes;
-    t.evaluations += e;
+    if (all) e = run.nodes;
+    evaluations += e;
     // A step is a rank with an evaluation, as in the sparse sweep.
     if (e != 0 && run.rank != last_rank) {
-      ++t.steps;
+      ++steps;
       last_rank = run.rank;
     }
   }
+  t.evaluations += evaluations;
+  t.steps += steps;
 }
 
 }  // namespace mvl
