@@ -22,8 +22,9 @@ stimulus (../shared/peers/gen_stim.py, SHA-256 checked against the csv) and chec
   verilator `verilator --cc --exe --build -O3` with ../shared/peers/vmain.cpp (as run_peers.sh
             "vc"), its own timing of the vector loop (SIMCPU over PASSES).
 
-Every figure is the median of --repeat rounds, each round measuring every circuit in turn. Every checksum is compared with the csv's; a
-mismatch makes the exit status 1. The report (--out, default bench/results.md) is generated,
+Every figure is the median of --repeat rounds, each round measuring every circuit in turn. Every
+checksum is compared with the csv's; a mismatch makes the exit status 1 (the figures are still
+reported). The report (--out, default bench/results.md) is generated,
 never edited: date, machine, versions, command, the table with the ratios the issue asks for.
 --callgrind adds the instruction counts (valgrind --tool=callgrind) of one scalar and one
 parallel run of each circuit minus their --tacts 1 runs, per vector: a stable second measure.
@@ -124,6 +125,7 @@ class Circuit:
         self.seq = int(row["flops"]) > 0
         self.d = os.path.join(a.work, self.c)
         self.errors = []
+        self.broken = False  # a step failed: no further rounds
         self.samples = {}    # tool -> the rate of each round
         self.rate = {}       # tool -> vectors (cycles) per second: the median
         self.checks = {}     # tool -> checksum equal
@@ -171,8 +173,9 @@ class Circuit:
         want = want or self.row["checksum"].lower()
         ok = got == want
         self.checks[tool] = self.checks.get(tool, True) and ok
-        if not ok:
-            self.errors.append("%s: checksum %s, expected %s" % (tool, got, want))
+        error = "%s: checksum %s, expected %s" % (tool, got, want)
+        if not ok and error not in self.errors:  # once, not once per round
+            self.errors.append(error)
 
     def scalar_cmd(self):
         cmd = [self.a.mvlsim, "run", self.c + ".bench", "--stimulus", "stim.txt", "--checksum",
@@ -305,10 +308,12 @@ def report(a, circuits, started, loads):
         "",
         "vec/s: Icarus and scalar = (K x N - 1) / (CPU s of a run of K passes of the N vectors "
         "- CPU s of a 1-vector run), K so that the difference is at least %.1f s (Icarus "
-        "+PASSES=K, continuing; mvlsim --passes K, each from reset); parallel and Verilator = vectors / the CPU s of their own timed "
-        "vector loop, repeated for at least %.1f s (Verilator's vmain.cpp; mvlsim --passes). "
+        "+PASSES=K, continuing; mvlsim --passes K, each from reset); parallel and Verilator = "
+        "vectors / the CPU s of their own timed vector loop, repeated for at least %.1f s "
+        "(Verilator's vmain.cpp; mvlsim --passes). "
         "Sequential circuits, parallel x%d: %d independent streams of N cycles at once, cycles/s "
-        "of all of them (stream 0 is the peers' stimulus). Medians of %d rounds, each over every circuit. "
+        "of all of them (stream 0 is the peers' stimulus). Medians of %d rounds, each over every "
+        "circuit. "
         "Targets (issue 6): scalar >= 30 x Icarus (100 x on c6288, c7552); parallel >= 3 x "
         "Verilator on the combinational circuits (5 x on c6288)."
         % (a.min_sec, a.min_sec, a.streams, a.streams, a.repeat),
@@ -371,20 +376,22 @@ def main():
             c.prepare()
         except (RuntimeError, OSError, KeyError, ValueError) as e:
             c.errors.append(str(e))
+            c.broken = True
         circuits.append(c)
-    # Round after round over every circuit: a slow spell of a shared machine (minutes, seen to
-    # slow one tool by 40% and not another) then spoils one sample of a circuit, not its median.
+    # Round after round over every circuit: a slow spell of a shared machine (minutes, slowing one
+    # tool and not another) then spoils one sample of a circuit, not its median.
     for r in range(a.repeat):
         for c in circuits:
-            if c.errors:
+            if c.broken:
                 continue
             log("=== %s: round %d of %d" % (c.c, r + 1, a.repeat))
             try:
                 c.measure_round(r)
             except (RuntimeError, OSError, KeyError, ValueError) as e:
                 c.errors.append(str(e))
+                c.broken = True
     for c in circuits:
-        if not c.errors:
+        if not c.broken:
             c.finish()
         if c.errors:
             status = 1
