@@ -40,8 +40,9 @@ bool read_all(int fd, std::string& text) {
 std::optional<FileText> FileText::load(const std::string& path, std::string_view what,
                                        Diagnostics& diags) {
   auto fail = [&](const char* step) {
+    const int reason = errno;  // before anything that allocates may change it
     diags.error(codes::kFile, SourceLoc{path},
-                std::string(step) + " " + std::string(what) + ": " + std::strerror(errno));
+                std::string(step) + " " + std::string(what) + ": " + std::strerror(reason));
     return std::nullopt;
   };
   const Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};

@@ -2,11 +2,11 @@
 // counter (exact lines, and steps and evaluations equal to the library's Simulator), --tacts,
 // --method, --passes, --checksum (the README's worked example on c17), the errors with their exit
 // codes and messages (a missing stimulus file E012, bad stimulus lines E001/E010 with
-// file:line:column,
-// --tacts beyond the stimulus E023, inputs without a stimulus E020, a network without inputs and
-// without --tacts E020, a bad method E022), and oscillation under --on-oscillation stop, continue
-// (every tact without a solution counted, also when nothing changed between them) and x (the X
-// reaching the outputs in the same tact; E032 when the ring oscillates again from X).
+// file:line:column, --tacts beyond the stimulus E023, inputs without a stimulus E020, a network
+// without inputs and without --tacts E020, a bad method E022, --passes with --vcd E011), and
+// oscillation under --on-oscillation stop, continue (every tact without a solution counted, also
+// when nothing changed between them) and x (the X reaching the outputs in the same tact; E032 when
+// the ring oscillates again from X).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
