@@ -101,18 +101,22 @@ void LevelizedRun::build_sweep() {
   dense_.emplace(net_, prog_, node_at_, rank_at);
 }
 
-// A dense node costs about 22 instructions and no mispredicted branch, a sparse event 45 to 60
-// and several, so dense pays once about a fifth of the nodes are pending. Measured (perf stat,
-// whole runs of the ISCAS sequential circuits, ms, with a third / a fifth / an eighth): s5378
-// 89 / 55 / 55, s38584 473 / 388 / 327, s13207 106 / 104 / 108, s15850 108 / 109 / 126. The first
-// run evaluates everything anyway. A changed node (possible through Iterator::run) would have its
-// flag overwritten before its readers see it, so such a run stays sparse.
+// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), so dense pays
+// once about a tenth of the nodes are pending. The activity of a circuit varies from tact to tact
+// (s13207: 373 to 1524 of 7951 nodes), and a switch from dense to sparse clears every count, so the
+// choice follows a moving average of the sweeps' evaluations rather than the last one. Measured
+// (run --passes 10, s, sparse / dense / the last sweep's fifth / the average's tenth): s9234
+// 0.36 / 0.56 / 0.36 / 0.37, s13207 0.87 / 0.79 / 0.88 / 0.85, s15850 0.92 / 0.93 / 0.91 / 0.94,
+// s38417 3.35 / 2.08 / 2.89 / 2.05, s38584 5.42 / 2.13 / 2.83 / 2.06. The first run evaluates
+// everything anyway. A changed node (possible through Iterator::run) would have its flag
+// overwritten before its readers see it, so such a run stays sparse.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (changed == nullptr) return options_.sweep != SweepForm::sparse;
   if (options_.sweep == SweepForm::sparse) return false;
   for (VarId v : *changed)
     if (net_.is_node(v)) return false;
-  return options_.sweep == SweepForm::dense || last_evaluations_ * 5 >= node_at_.size();
+  return options_.sweep == SweepForm::dense ||
+         recent_evaluations_ * 10 >= kRecentWeight * node_at_.size();
 }
 
 void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
@@ -127,7 +131,7 @@ void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>*
   counts_written_ = true;
   r.evaluations += t.evaluations;
   r.steps += t.steps;
-  last_evaluations_ = t.evaluations;
+  note_evaluations(t.evaluations, changed == nullptr);
 }
 
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
@@ -190,7 +194,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
     }
   }
   touched_count_ = touched;
-  last_evaluations_ = evaluations;
+  note_evaluations(evaluations, changed == nullptr);
   r.evaluations += evaluations;
   r.steps += steps;
 }

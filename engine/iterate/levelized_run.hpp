@@ -94,7 +94,15 @@ class LevelizedRun {
   std::vector<std::uint32_t> fan_pos_;
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   std::optional<DenseSweep> dense_;
-  std::uint64_t last_evaluations_ = 0;  // of the previous sweep
+  // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
+  // 1 / kRecentWeight; a run of every equation starts it afresh.
+  static constexpr std::uint64_t kRecentWeight = 8;
+  std::uint64_t recent_evaluations_ = 0;
+  void note_evaluations(std::uint64_t evaluations, bool all) {
+    recent_evaluations_ =
+        all ? kRecentWeight * evaluations
+            : recent_evaluations_ - recent_evaluations_ / kRecentWeight + evaluations;
+  }
   // The last sweep was dense: it wrote every node's change count (touched_ lists none of them),
   // so a sparse sweep, which counts up from zero, clears them first.
   bool counts_written_ = false;

@@ -79,9 +79,10 @@ void expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& r
     sweeps.emplace_back(net, levelized(net), with_form(f));
   ASSERT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());
   std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
-  for (int t = 0; t < 30; ++t) {
-    // Busy tacts (every input drawn) and quiet ones (one input flipped).
-    if (t % 10 < 5) {
+  for (int t = 0; t < 60; ++t) {
+    // Busy tacts (every input drawn) and quiet ones (one input flipped), enough of them for the
+    // adaptive form's moving average to fall below its threshold.
+    if (t % 20 < 5) {
       for (Value& v : in) v = rng() % 2;
     } else {
       in[rng() % in.size()] ^= 1;
