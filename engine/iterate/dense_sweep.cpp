@@ -1,5 +1,6 @@
 #include "engine/iterate/dense_sweep.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -149,6 +150,31 @@ DenseSweep::Kernel by_operation(Op op, unsigned arity) {
 constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetric<1>, &symmetric<2>,
                                                               &symmetric<3>, &symmetric<4>};
 
+// A gate of n arguments joins a table run of m > n arguments with its first argument repeated
+// m - n more times, when m >= 2n - 1: the first argument then weighs w = m - n + 1 in the count
+// of ones and the others sum to at most n - 1 < w, so the count still tells which of them are 1
+// (by how many). Fewer runs: a run's entry and exit, and the indirect call, mostly cost more than
+// the loads of the repeats (run --passes 10, s, medians of 5: c432 0.0388 to 0.0362, c880 0.0802
+// to 0.0756, c3540 0.246 to 0.239, s1196 0.0963 to 0.0922; but c2670 0.210 to 0.219).
+std::uint32_t padded_table(Op op, unsigned n, unsigned m) {
+  const std::uint32_t bits = *symmetric_table(op, n);
+  const unsigned w = m - n + 1;
+  std::uint32_t padded = 0;
+  for (unsigned first = 0; first <= 1; ++first)
+    for (unsigned others = 0; others < n; ++others)
+      padded |= ((bits >> (first + others)) & 1u) << (w * first + others);
+  return padded;
+}
+
+// The run that hosts each arity's short groups in a rank: a run of arity 3 or 4 takes the groups
+// of one and two arguments (m >= 2n - 1), a run of two those of one.
+std::array<unsigned, kMaxSymmetric + 1> hosts(const std::size_t (&groups)[kMaxSymmetric + 1]) {
+  std::array<unsigned, kMaxSymmetric + 1> host{0, 1, 2, 3, 4};
+  host[2] = groups[3] != 0 ? 3 : groups[4] != 0 ? 4 : 2;
+  host[1] = groups[2] != 0 ? host[2] : groups[3] != 0 ? 3 : groups[4] != 0 ? 4 : 1;
+  return host;
+}
+
 }  // namespace
 
 DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
@@ -160,47 +186,58 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
     return static_cast<unsigned>(net.args(VarId(nodes[p])).size());
   };
   auto op = [&](std::size_t p) { return prog.op(nodes[p]); };
-  std::vector<std::uint32_t> merged;  // positions
-  // A segment: one rank and arity. Its groups (one operation each) of kLongGroup nodes or more
-  // keep their operation's loop, which decodes no table; the shorter ones share one table run.
+  // Per rank: its groups (one arity and operation) of kLongGroup nodes or more keep their
+  // operation's loop, which decodes no table; the shorter ones share table runs, one per arity in
+  // use (kHost), unless a run would hold a single group.
+  std::vector<std::uint32_t> short_at[kMaxSymmetric + 1];  // positions, by arity
   for (std::size_t p = 0, end = 0; p < nodes.size(); p = end) {
     end = p;
-    while (end < nodes.size() && ranks[end] == ranks[p] && arity(end) == arity(p)) ++end;
-    const unsigned n = arity(p);
-    merged.clear();
-    std::size_t short_groups = 0;
+    while (end < nodes.size() && ranks[end] == ranks[p]) ++end;
+    std::size_t groups[kMaxSymmetric + 1] = {};
+    for (auto& at : short_at) at.clear();
     for (std::size_t g = p, g_end = p; g < end; g = g_end) {
-      while (g_end < end && op(g_end) == op(g)) ++g_end;
+      const unsigned n = arity(g);
+      while (g_end < end && arity(g_end) == n && op(g_end) == op(g)) ++g_end;
       if (tables && n != 0 && n <= kMaxSymmetric && symmetric_table(op(g), n) &&
           g_end - g < kLongGroup) {
-        for (std::size_t k = g; k < g_end; ++k) merged.push_back(static_cast<std::uint32_t>(k));
-        ++short_groups;
+        for (std::size_t k = g; k < g_end; ++k)
+          short_at[n].push_back(static_cast<std::uint32_t>(k));
+        ++groups[n];
         continue;
       }
       for (std::size_t k = g; k < g_end; ++k)
-        append(nodes[k], ranks[k], n == 0 ? nullptr : by_operation(op(k), n), 0);
+        append(nodes[k], ranks[k], n == 0 ? nullptr : by_operation(op(k), n), 0, n);
     }
-    for (std::uint32_t k : merged)
-      if (short_groups > 1)
-        append(nodes[k], ranks[k], kSymmetric[n], *symmetric_table(op(k), n) << kTableShift);
-      else
-        append(nodes[k], ranks[k], by_operation(op(k), n), 0);
+    const auto host = hosts(groups);
+    std::size_t hosted[kMaxSymmetric + 1] = {};
+    for (unsigned n = 1; n <= kMaxSymmetric; ++n) hosted[host[n]] += groups[n];
+    for (unsigned m = 1; m <= kMaxSymmetric; ++m)
+      for (unsigned n = 1; n <= kMaxSymmetric; ++n) {
+        if (host[n] != m) continue;
+        for (std::uint32_t k : short_at[n])
+          if (hosted[m] > 1)
+            append(nodes[k], ranks[k], kSymmetric[m], padded_table(op(k), n, m) << kTableShift, m);
+          else
+            append(nodes[k], ranks[k], by_operation(op(k), n), 0, n);
+      }
   }
 }
 
-void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel,
-                        std::uint32_t table) {
+void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table,
+                        std::uint32_t width) {
   const auto args = net_.args(VarId(node));
   // A by-program run mixes arities: each node reads its own argument list.
-  const auto arity = static_cast<std::uint32_t>(kernel == nullptr ? 0 : args.size());
+  const std::uint32_t arity = kernel == nullptr ? 0 : width;
   if (runs_.empty() || runs_.back().kernel != kernel || runs_.back().arity != arity ||
       runs_.back().rank != rank) {
     const auto at = static_cast<std::uint32_t>(records_.size());
     runs_.push_back({kernel, arity, rank, at, at, 0});
   }
   records_.push_back(node | table);
-  if (kernel != nullptr)
+  if (kernel != nullptr) {
     for (VarId a : args) records_.push_back(a.index());
+    for (std::size_t k = args.size(); k < width; ++k) records_.push_back(args[0].index());
+  }
   runs_.back().end = static_cast<std::uint32_t>(records_.size());
   ++runs_.back().nodes;
 }

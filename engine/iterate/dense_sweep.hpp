@@ -59,9 +59,11 @@ class DenseSweep {
     std::uint32_t nodes;
   };
   std::uint64_t by_program(const Run& run, Tact& t) const;
-  // The node's record (its VarId index or'ed with its table, then its arguments) at the end of
-  // the last run, or of a new one when the kernel, the arity or the rank differ.
-  void append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table);
+  // The node's record (its VarId index or'ed with its table, then its arguments, the first
+  // repeated up to width) at the end of the last run, or of a new one when the kernel, the width
+  // or the rank differ.
+  void append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table,
+              std::uint32_t width);
 
   const Network& net_;
   const EvalProgram& prog_;

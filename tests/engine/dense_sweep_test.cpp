@@ -115,8 +115,9 @@ TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
 }
 
 // Rank 1 holds a not, the two-input ands (16: a group long enough for the and loop; 15: not), an
-// or, a nor and an xor; rank 2 a nand. Short groups of one rank and arity share a table run unless
-// one group is alone; each run's nodes are then computed right, whatever their loop.
+// or, a nor and an xor; rank 2 a nand. Short groups of one rank share a table run unless one
+// group is alone, the not padded to two arguments; each run's nodes are then computed right,
+// whatever their loop.
 TEST(DenseSweep, ShortGroupsShareATableRun) {
   for (const int ands : {16, 15}) {
     std::string text = "INPUT(a)\nINPUT(b)\nINPUT(c)\nOUTPUT(z)\ni = NOT(a)\n";
@@ -133,8 +134,8 @@ TEST(DenseSweep, ShortGroupsShareATableRun) {
     std::vector<std::uint32_t> ranks(nodes.size(), 1);
     ranks.back() = 2;
     const DenseSweep sweep(net, prog, nodes, ranks);
-    // 16: not | 16 ands | or nor xor (table) | nand. 15: not | 15 ands, or, nor, xor | nand.
-    EXPECT_EQ(sweep.runs(), ands == 16 ? 4u : 3u) << ands << " ands";
+    // 16: 16 ands | not, or, nor, xor (table) | nand. 15: not, 15 ands, or, nor, xor | nand.
+    EXPECT_EQ(sweep.runs(), ands == 16 ? 3u : 2u) << ands << " ands";
     for (Value bits = 0; bits < 8; ++bits) {
       State state = net.first_state();
       const Value a = bits & 1, b = (bits >> 1) & 1, c = bits >> 2;
@@ -157,6 +158,49 @@ TEST(DenseSweep, ShortGroupsShareATableRun) {
       EXPECT_EQ(state[net.find("x")->index()], a ^ b) << bits;
       EXPECT_EQ(state[net.find("z")->index()], 1 ^ (o & n)) << bits;
     }
+  }
+}
+
+// Short groups of one and two arguments join a rank's table run of three (or, without one, four)
+// arguments, their first argument repeated; three-argument groups keep their own run beside a
+// four-argument one. Every node against its truth table, for every input.
+TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
+  Network net = test::parse_or_fail(
+      "INPUT(a)\nINPUT(b)\nINPUT(c)\nINPUT(d)\nOUTPUT(z)\n"
+      "i = NOT(a)\nf = BUFF(d)\nx2 = XOR(a, b)\nn2 = NAND(b, c)\n"
+      "x3 = XOR(a, b, c)\no3 = NOR(a, c, d)\na4 = AND(a, b, c, d)\ne4 = XNOR(a, b, c, d)\n"
+      "z = AND(i, x3)\n",
+      "bench");
+  const EvalProgram prog(net);
+  std::vector<std::uint32_t> nodes;
+  for (const char* name : {"i", "f", "x2", "n2", "x3", "o3", "a4", "e4", "z"})
+    nodes.push_back(net.find(name)->index());
+  std::vector<std::uint32_t> ranks(nodes.size(), 1);
+  ranks.back() = 2;
+  const DenseSweep sweep(net, prog, nodes, ranks);
+  // Rank 1: not, buff, xor2, nand2, xor3, nor3 (three arguments) | and4, xnor4. Rank 2: and.
+  EXPECT_EQ(sweep.runs(), 3u);
+  std::vector<Value> scratch(net.max_arity());
+  for (Value bits = 0; bits < 16; ++bits) {
+    const Value a = bits & 1, b = (bits >> 1) & 1, c = (bits >> 2) & 1, d = bits >> 3;
+    State state = net.first_state();
+    state[net.find("a")->index()] = a;
+    state[net.find("b")->index()] = b;
+    state[net.find("c")->index()] = c;
+    state[net.find("d")->index()] = d;
+    std::vector<std::uint32_t> changes(net.var_count(), 0);
+    DenseSweep::Tact t{state.data(), changes.data(), true, scratch.data()};
+    sweep.run(t);
+    auto at = [&](const char* name) { return state[net.find(name)->index()]; };
+    EXPECT_EQ(at("i"), 1 ^ a) << bits;
+    EXPECT_EQ(at("f"), d) << bits;
+    EXPECT_EQ(at("x2"), a ^ b) << bits;
+    EXPECT_EQ(at("n2"), 1 ^ (b & c)) << bits;
+    EXPECT_EQ(at("x3"), a ^ b ^ c) << bits;
+    EXPECT_EQ(at("o3"), 1 ^ (a | c | d)) << bits;
+    EXPECT_EQ(at("a4"), a & b & c & d) << bits;
+    EXPECT_EQ(at("e4"), 1 ^ a ^ b ^ c ^ d) << bits;
+    EXPECT_EQ(at("z"), (1 ^ a) & (a ^ b ^ c)) << bits;
   }
 }
 
