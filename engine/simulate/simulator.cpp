@@ -36,7 +36,7 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       plain_regs_.push_back(i);
     }
   }
-  changed_.reserve(net.inputs().size() + net.registers().size());
+  changed_.resize(net.inputs().size() + net.registers().size());
   reset();
 }
 
@@ -47,7 +47,7 @@ void Simulator::reset(bool zero_registers) {
     for (VarId r : net_.registers())
       if (!net_.initial_given(r)) last_.state[r.index()] = 0;
   fresh_ = true;
-  changed_.clear();
+  changed_count_ = 0;
   tact_ = evaluations_ = steps_ = 0;
   if (active_) set_active_structure(true);  // a fresh tracker: its first tact recomputes
   for (std::size_t i = 0; i < memory_at_.size(); ++i) {
@@ -80,11 +80,11 @@ void Simulator::solve(State state) {
   if (fresh_)
     it.rerun(last_);
   else
-    it.rerun(last_, changed_);
+    it.rerun(last_, std::span<const VarId>(changed_.data(), changed_count_));
   // After an oscillation the state is where the iteration stopped, not a solution: seeding the
   // next run with what changes then would take the oscillating nodes for settled.
   fresh_ = last_.status != IterationStatus::solved;
-  changed_.clear();
+  changed_count_ = 0;
   evaluations_ += last_.evaluations;
   steps_ += last_.steps;
 }
@@ -120,25 +120,34 @@ bool Simulator::clock() {
 
 // Branch-free: whether an input or a register changed is as good as random from tact to tact
 // (with a branch per register, s5378 took 3.8 us per tact instead of 3.55, run --passes 10).
+// Written through locals into a buffer that does not grow: resize() filled the new entries and
+// the stores made the compiler load each id twice.
 void Simulator::commit(std::span<const VarId> vars, const Value* values, Value* state) {
-  const std::size_t base = changed_.size();
-  changed_.resize(base + vars.size());
-  VarId* const out = changed_.data() + base;
+  if (changed_.size() < changed_count_ + vars.size()) changed_.resize(changed_count_ + vars.size());
+  VarId* const out = changed_.data() + changed_count_;
+  const VarId* const in = vars.data();
   std::size_t k = 0;
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    Value& v = state[vars[i].index()];
-    out[k] = vars[i];
-    k += v != values[i];
-    v = values[i];
+  for (std::size_t i = 0, n = vars.size(); i < n; ++i) {
+    const VarId id = in[i];
+    const Value x = values[i];
+    Value& v = state[id.index()];
+    out[k] = id;
+    k += v != x;
+    v = x;
   }
-  changed_.resize(base + k);
+  changed_count_ += k;
+}
+
+void Simulator::note_changed(VarId v) {
+  if (changed_count_ == changed_.size()) changed_.resize(2 * changed_.size() + 1);
+  changed_[changed_count_++] = v;
 }
 
 void Simulator::set_register(VarId reg, Value v) {
   Value& slot = last_.state[reg.index()];
   if (slot == v) return;
   slot = v;
-  changed_.push_back(reg);
+  note_changed(reg);
 }
 
 void Simulator::set_trace(Trace trace) { iterator_.emplace(net_, std::move(trace), options_); }
@@ -186,7 +195,7 @@ bool Simulator::force_unknown(std::span<const VarId> nodes) {
     if (!net_.domain(v).unknown()) return false;
   for (VarId v : nodes) {
     last_.state[v.index()] = *net_.domain(v).unknown();
-    changed_.push_back(v);
+    note_changed(v);
   }
   return true;
 }

@@ -75,7 +75,11 @@ class Simulator {
   // Evaluate every node in the next run: nothing was solved since reset(), or the last run ended
   // without a solution (its state is not a fixed point, whatever changes next).
   bool fresh_ = true;
-  std::vector<VarId> changed_;    // inputs and registers changed since the last settle
+  // changed_[0, changed_count_): the inputs and registers (and forced nodes) changed since the
+  // last settle. Sized for every input and register at once, so that commit() never grows it.
+  std::vector<VarId> changed_;
+  std::size_t changed_count_ = 0;
+  void note_changed(VarId v);
   std::vector<Value> next_regs_;  // scratch of clock()
   std::vector<Value> scratch_;
   // Memory blocks at the tact boundary (Block::clock_memory); false, with nothing changed, when
