@@ -131,6 +131,32 @@ std::uint32_t EvalProgram::store_table(std::vector<Value>&& table) {
   return off;
 }
 
+std::optional<std::uint32_t> EvalProgram::ones_table(Op op, unsigned n) {
+  if (n == 0 || n > 30) return std::nullopt;  // n + 1 bits in the table
+  const std::uint32_t all = (std::uint32_t{1} << (n + 1)) - 1;
+  const std::uint32_t odd = 0xAAAAAAAAu & all;
+  switch (op) {
+    case Op::b_buf:
+      return n == 1 ? std::optional(0b10u) : std::nullopt;
+    case Op::b_inv:
+      return n == 1 ? std::optional(0b01u) : std::nullopt;
+    case Op::b_and:
+      return std::uint32_t{1} << n;
+    case Op::b_nand:
+      return all & ~(std::uint32_t{1} << n);
+    case Op::b_or:
+      return all & ~1u;
+    case Op::b_nor:
+      return 1u;
+    case Op::b_xor:
+      return odd;
+    case Op::b_xnor:
+      return all & ~odd;
+    default:
+      return std::nullopt;
+  }
+}
+
 std::size_t EvalProgram::count(Op op) const {
   std::size_t n = 0;
   for (VarId v : net_->nodes())

@@ -10,6 +10,7 @@
 //   - Everything else keeps the virtual call (Network::eval).
 // Immutable after construction; eval() does not allocate.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
@@ -138,6 +139,9 @@ class EvalProgram {
   }
 
   Op op(std::uint32_t node) const { return instr_[node].op; }
+  // A binary Boolean gate of n arguments is symmetric: bit k of its table is its value when k of
+  // the arguments are 1. nullopt for the other operations (and buf or inv with n != 1).
+  static std::optional<std::uint32_t> ones_table(Op op, unsigned n);
   // How the nodes were compiled, for tests and reports.
   std::size_t count(Op op) const;
   std::size_t table_entries() const { return tables_.size(); }  // weights included

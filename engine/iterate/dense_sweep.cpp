@@ -83,32 +83,6 @@ std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end
   return pending_nodes;
 }
 
-// Bit k: the gate's value when k of its n arguments are 1; nullopt for any other operation.
-std::optional<std::uint32_t> symmetric_table(Op op, unsigned n) {
-  const std::uint32_t all = (std::uint32_t{1} << (n + 1)) - 1;
-  const std::uint32_t odd = 0xAAAAAAAAu & all;
-  switch (op) {
-    case Op::b_buf:
-      return n == 1 ? std::optional(0b10u) : std::nullopt;
-    case Op::b_inv:
-      return n == 1 ? std::optional(0b01u) : std::nullopt;
-    case Op::b_and:
-      return std::uint32_t{1} << n;
-    case Op::b_nand:
-      return all & ~(std::uint32_t{1} << n);
-    case Op::b_or:
-      return all & ~1u;
-    case Op::b_nor:
-      return 1u;
-    case Op::b_xor:
-      return odd;
-    case Op::b_xnor:
-      return all & ~odd;
-    default:
-      return std::nullopt;
-  }
-}
-
 template <class Fold, Value kFlip>
 DenseSweep::Kernel by_arity(unsigned arity) {
   switch (arity) {
@@ -157,7 +131,7 @@ constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetri
 // the loads of the repeats (run --passes 10, s, medians of 5: c432 0.0388 to 0.0362, c880 0.0802
 // to 0.0756, c3540 0.246 to 0.239, s1196 0.0963 to 0.0922; but c2670 0.210 to 0.219).
 std::uint32_t padded_table(Op op, unsigned n, unsigned m) {
-  const std::uint32_t bits = *symmetric_table(op, n);
+  const std::uint32_t bits = *EvalProgram::ones_table(op, n);
   const unsigned w = m - n + 1;
   std::uint32_t padded = 0;
   for (unsigned first = 0; first <= 1; ++first)
@@ -198,7 +172,7 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
     for (std::size_t g = p, g_end = p; g < end; g = g_end) {
       const unsigned n = arity(g);
       while (g_end < end && arity(g_end) == n && op(g_end) == op(g)) ++g_end;
-      if (tables && n != 0 && n <= kMaxSymmetric && symmetric_table(op(g), n) &&
+      if (tables && n != 0 && n <= kMaxSymmetric && EvalProgram::ones_table(op(g), n) &&
           g_end - g < kLongGroup) {
         for (std::size_t k = g; k < g_end; ++k)
           short_at[n].push_back(static_cast<std::uint32_t>(k));

@@ -22,9 +22,28 @@
 
 #include <algorithm>
 #include <bit>
+#include <optional>
 #include <tuple>
 
 namespace mvl {
+
+namespace {
+
+// The truth table of a binary Boolean gate of 1 to 4 arguments, bit sum(arg_i << i) its value,
+// the arguments past n repeating the first; nullopt for any other node.
+std::optional<std::uint32_t> truth_table(EvalProgram::Op op, unsigned n) {
+  if (n == 0 || n > 4) return std::nullopt;
+  const auto ones = EvalProgram::ones_table(op, n);
+  if (!ones) return std::nullopt;
+  std::uint32_t table = 0;
+  for (unsigned index = 0; index < 16; ++index) {
+    const auto k = std::popcount(index & ((1u << n) - 1));
+    table |= ((*ones >> k) & 1u) << index;
+  }
+  return table;
+}
+
+}  // namespace
 
 LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>& ranks,
                            const IterationOptions& options)
@@ -101,6 +120,20 @@ void LevelizedRun::build_sweep() {
   dense_.emplace(net_, prog_, node_at_, rank_at);
 }
 
+void LevelizedRun::build_gates() {
+  gates_.resize(node_at_.size());
+  for (std::size_t p = 0; p < node_at_.size(); ++p) {
+    const std::uint32_t v = node_at_[p];
+    const auto args = net_.args(VarId(v));
+    Gate& g = gates_[p];
+    g.node = v;
+    const auto table = truth_table(prog_.op(v), static_cast<unsigned>(args.size()));
+    if (!table) continue;
+    g.table = *table;
+    for (std::size_t i = 0; i < 4; ++i) g.arg[i] = args[i < args.size() ? i : 0].index();
+  }
+}
+
 // A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), so dense pays
 // once about a tenth of the nodes are pending. The activity of a circuit varies from tact to tact
 // (s13207: 373 to 1524 of 7951 nodes), and a switch from dense to sparse clears every count, so the
@@ -140,6 +173,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
     for (std::uint32_t v : node_at_) r.changes[v] = 0;
     counts_written_ = false;
   }
+  if (gates_.empty()) build_gates();
   std::uint64_t* bits = sweep_bits_.data();
   const std::size_t words = sweep_bits_.size();
   if (changed == nullptr) {
@@ -155,7 +189,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   Value* const state = r.state.data();
   Value* const scratch = scratch_.data();
   std::uint32_t* const changes = r.changes.data();
-  const std::uint32_t* const node_at = node_at_.data();
+  const Gate* const gates = gates_.data();
   const std::uint32_t* const rank_end = rank_end_.data();
   const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
   const std::uint32_t* const fan_pos = fan_pos_.data();
@@ -172,14 +206,22 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
       const std::uint32_t p =
           static_cast<std::uint32_t>(w * 64) + static_cast<std::uint32_t>(std::countr_zero(word));
       word &= word - 1;
-      const std::uint32_t v = node_at[p];
+      const Gate& g = gates[p];
+      const std::uint32_t v = g.node;
       ++evaluations;
       if (p >= end_of_rank) {  // the first evaluation of a higher rank: a step
         ++steps;
         while (rank_end[rank] <= p) ++rank;
         end_of_rank = rank_end[rank];
       }
-      const Value x = prog_.eval(v, state, scratch);
+      Value x;
+      if (g.table != kNoTable) [[likely]] {
+        const Value index =
+            state[g.arg[0]] | state[g.arg[1]] << 1 | state[g.arg[2]] << 2 | state[g.arg[3]] << 3;
+        x = (g.table >> index) & 1;
+      } else {
+        x = prog_.eval(v, state, scratch);
+      }
       if (x == state[v]) continue;
       state[v] = x;
       // A node changes at most once in a sweep, and every count starts at zero.

@@ -93,6 +93,20 @@ class LevelizedRun {
   // The positions of each variable's readers, at the Network's fanout offsets.
   std::vector<std::uint32_t> fan_pos_;
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
+  // By position, for the sparse sweep (built by the first one, so that a network swept densely
+  // does not pay its 24 bytes a node): the node, and for a binary Boolean gate of 1 to 4
+  // arguments its truth table over sum(arg_i << i), the arguments past its arity repeating the
+  // first. Evaluated without the program's switch and argument loop, whose branches the events'
+  // order makes unpredictable (run --passes 10, s: s9234 0.358 to 0.345, s13207 0.863 to 0.852,
+  // s15850 0.943 to 0.918). Any other node: kNoTable, by the program.
+  static constexpr std::uint32_t kNoTable = ~std::uint32_t{0};
+  struct Gate {
+    std::uint32_t node = 0;
+    std::uint32_t table = kNoTable;
+    std::uint32_t arg[4] = {};
+  };
+  std::vector<Gate> gates_;
+  void build_gates();
   std::optional<DenseSweep> dense_;
   // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
   // 1 / kRecentWeight; a run of every equation starts it afresh.
