@@ -140,12 +140,28 @@ std::uint32_t padded_table(Op op, unsigned n, unsigned m) {
   return padded;
 }
 
-// The run that hosts each arity's short groups in a rank: a run of arity 3 or 4 takes the groups
-// of one and two arguments (m >= 2n - 1), a run of two those of one.
-std::array<unsigned, kMaxSymmetric + 1> hosts(const std::size_t (&groups)[kMaxSymmetric + 1]) {
+// The run that hosts each arity's short groups in a rank: a run of arity 3 or 4 may take the
+// groups of one and two arguments (m >= 2n - 1), a run of two those of one. Each repeat costs
+// about 5 instructions (its index, value and flag loads), a run's entry and exit about 45; so a
+// host takes an arity's groups only while their repeats number fewer than kPadBudget (run
+// --passes 10, s, medians of 5, no limit / 16: c7552 0.440 / 0.428, c2670 0.211 / 0.202, s1196
+// 0.0905 / 0.0870; 9 and 32 measured between).
+constexpr std::size_t kPadBudget = 16;
+
+std::array<unsigned, kMaxSymmetric + 1> hosts(const std::size_t (&groups)[kMaxSymmetric + 1],
+                                              const std::size_t (&nodes)[kMaxSymmetric + 1]) {
   std::array<unsigned, kMaxSymmetric + 1> host{0, 1, 2, 3, 4};
-  host[2] = groups[3] != 0 ? 3 : groups[4] != 0 ? 4 : 2;
-  host[1] = groups[2] != 0 ? host[2] : groups[3] != 0 ? 3 : groups[4] != 0 ? 4 : 1;
+  auto fits = [&](unsigned n, unsigned m) {
+    return groups[m] != 0 && (m - n) * nodes[n] < kPadBudget;
+  };
+  host[2] = fits(2, 3) ? 3 : fits(2, 4) ? 4 : 2;
+  // The groups of one argument join those of two wherever these go, else a run of 3 or 4.
+  if (groups[2] != 0 && (host[2] - 1) * nodes[1] < kPadBudget)
+    host[1] = host[2];
+  else if (fits(1, 3))
+    host[1] = 3;
+  else if (fits(1, 4))
+    host[1] = 4;
   return host;
 }
 
@@ -167,7 +183,7 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
   for (std::size_t p = 0, end = 0; p < nodes.size(); p = end) {
     end = p;
     while (end < nodes.size() && ranks[end] == ranks[p]) ++end;
-    std::size_t groups[kMaxSymmetric + 1] = {};
+    std::size_t groups[kMaxSymmetric + 1] = {}, short_nodes[kMaxSymmetric + 1] = {};
     for (auto& at : short_at) at.clear();
     for (std::size_t g = p, g_end = p; g < end; g = g_end) {
       const unsigned n = arity(g);
@@ -177,12 +193,13 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
         for (std::size_t k = g; k < g_end; ++k)
           short_at[n].push_back(static_cast<std::uint32_t>(k));
         ++groups[n];
+        short_nodes[n] += g_end - g;
         continue;
       }
       for (std::size_t k = g; k < g_end; ++k)
         append(nodes[k], ranks[k], n == 0 ? nullptr : by_operation(op(k), n), 0, n);
     }
-    const auto host = hosts(groups);
+    const auto host = hosts(groups, short_nodes);
     std::size_t hosted[kMaxSymmetric + 1] = {};
     for (unsigned n = 1; n <= kMaxSymmetric; ++n) hosted[host[n]] += groups[n];
     for (unsigned m = 1; m <= kMaxSymmetric; ++m)

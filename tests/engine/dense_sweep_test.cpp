@@ -204,6 +204,40 @@ TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
   }
 }
 
+// The repeats have a budget: sixteen one-argument gates (two groups) would need 32 repeats in the
+// three-argument run, so they keep a run of their own.
+TEST(DenseSweep, ManyShortGroupsKeepTheirArity) {
+  std::string text = "INPUT(a)\nINPUT(b)\nINPUT(c)\nOUTPUT(z)\n";
+  for (int k = 0; k < 9; ++k) text += "i" + std::to_string(k) + " = NOT(a)\n";
+  for (int k = 0; k < 7; ++k) text += "f" + std::to_string(k) + " = BUFF(b)\n";
+  text += "x = XOR(a, b, c)\nz = AND(a, b, c)\n";
+  Network net = test::parse_or_fail(text, "bench");
+  const EvalProgram prog(net);
+  std::vector<std::uint32_t> nodes;
+  for (int k = 0; k < 9; ++k) nodes.push_back(net.find("i" + std::to_string(k))->index());
+  for (int k = 0; k < 7; ++k) nodes.push_back(net.find("f" + std::to_string(k))->index());
+  nodes.push_back(net.find("x")->index());
+  nodes.push_back(net.find("z")->index());
+  const std::vector<std::uint32_t> ranks(nodes.size(), 1);
+  const DenseSweep sweep(net, prog, nodes, ranks);
+  EXPECT_EQ(sweep.runs(), 2u);  // not, buff | xor, and
+  std::vector<Value> scratch(net.max_arity());
+  for (Value bits = 0; bits < 8; ++bits) {
+    const Value a = bits & 1, b = (bits >> 1) & 1, c = bits >> 2;
+    State state = net.first_state();
+    state[net.find("a")->index()] = a;
+    state[net.find("b")->index()] = b;
+    state[net.find("c")->index()] = c;
+    std::vector<std::uint32_t> changes(net.var_count(), 0);
+    DenseSweep::Tact t{state.data(), changes.data(), true, scratch.data()};
+    sweep.run(t);
+    EXPECT_EQ(state[net.find("i8")->index()], 1 ^ a) << bits;
+    EXPECT_EQ(state[net.find("f6")->index()], b) << bits;
+    EXPECT_EQ(state[net.find("x")->index()], a ^ b ^ c) << bits;
+    EXPECT_EQ(state[net.find("z")->index()], a & b & c) << bits;
+  }
+}
+
 // A hand-checked tact: y = NAND(a, b), z = NOR(y, c), w = XOR(a, b, c); only c changes, so the
 // dense form evaluates every node but counts (and commits) only z and w, the readers of c.
 TEST(DenseSweep, CountsOnlyThePendingNodes) {
