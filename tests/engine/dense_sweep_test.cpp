@@ -214,6 +214,7 @@ TEST(DenseSweep, ManyShortGroupsKeepTheirArity) {
   Network net = test::parse_or_fail(text, "bench");
   const EvalProgram prog(net);
   std::vector<std::uint32_t> nodes;
+  nodes.reserve(18);
   for (int k = 0; k < 9; ++k) nodes.push_back(net.find("i" + std::to_string(k))->index());
   for (int k = 0; k < 7; ++k) nodes.push_back(net.find("f" + std::to_string(k))->index());
   nodes.push_back(net.find("x")->index());
