@@ -5,6 +5,7 @@
 // change one, so that the adaptive form switches both ways.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -64,6 +65,26 @@ IterationOptions with_form(SweepForm form) {
   IterationOptions o;
   o.sweep = form;
   return o;
+}
+
+// One dense sweep of every node (a first tact) from the named inputs at the bits of `bits`, input
+// i at bit i: the state and the sweep's counts.
+struct Swept {
+  State state;
+  std::uint64_t evaluations = 0, steps = 0;
+};
+Swept sweep_all(const Network& net, const DenseSweep& sweep, const std::vector<std::string>& inputs,
+                Value bits) {
+  Swept r{net.first_state()};
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    r.state[net.find(inputs[i])->index()] = (bits >> i) & 1;
+  std::vector<std::uint32_t> changes(net.var_count(), 0);
+  std::vector<Value> scratch(std::max<std::size_t>(net.max_arity(), 1));
+  DenseSweep::Tact t{r.state.data(), changes.data(), true, scratch.data()};
+  sweep.run(t);
+  r.evaluations = t.evaluations;
+  r.steps = t.steps;
+  return r;
 }
 
 // Every tact of one circuit, against the buckets: state, steps, evaluations and change counts.
@@ -137,17 +158,11 @@ TEST(DenseSweep, ShortGroupsShareATableRun) {
     // 16: 16 ands | not, or, nor, xor (table) | nand. 15: not, 15 ands, or, nor, xor | nand.
     EXPECT_EQ(sweep.runs(), ands == 16 ? 3u : 2u) << ands << " ands";
     for (Value bits = 0; bits < 8; ++bits) {
-      State state = net.first_state();
       const Value a = bits & 1, b = (bits >> 1) & 1, c = bits >> 2;
-      state[net.find("a")->index()] = a;
-      state[net.find("b")->index()] = b;
-      state[net.find("c")->index()] = c;
-      std::vector<std::uint32_t> changes(net.var_count(), 0);
-      std::vector<Value> scratch(net.max_arity());
-      DenseSweep::Tact t{state.data(), changes.data(), true, scratch.data()};
-      sweep.run(t);
-      EXPECT_EQ(t.evaluations, nodes.size());
-      EXPECT_EQ(t.steps, 2u);
+      const Swept r = sweep_all(net, sweep, {"a", "b", "c"}, bits);
+      const State& state = r.state;
+      EXPECT_EQ(r.evaluations, nodes.size());
+      EXPECT_EQ(r.steps, 2u);
       const Value pairs[] = {a & b, b & c, a & c};
       for (int k = 0; k < ands; ++k)
         EXPECT_EQ(state[net.find("g" + std::to_string(k))->index()], pairs[k % 3]) << bits;
@@ -180,17 +195,9 @@ TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
   const DenseSweep sweep(net, prog, nodes, ranks);
   // Rank 1: not, buff, xor2, nand2, xor3, nor3 (three arguments) | and4, xnor4. Rank 2: and.
   EXPECT_EQ(sweep.runs(), 3u);
-  std::vector<Value> scratch(net.max_arity());
   for (Value bits = 0; bits < 16; ++bits) {
     const Value a = bits & 1, b = (bits >> 1) & 1, c = (bits >> 2) & 1, d = bits >> 3;
-    State state = net.first_state();
-    state[net.find("a")->index()] = a;
-    state[net.find("b")->index()] = b;
-    state[net.find("c")->index()] = c;
-    state[net.find("d")->index()] = d;
-    std::vector<std::uint32_t> changes(net.var_count(), 0);
-    DenseSweep::Tact t{state.data(), changes.data(), true, scratch.data()};
-    sweep.run(t);
+    const State state = sweep_all(net, sweep, {"a", "b", "c", "d"}, bits).state;
     auto at = [&](const char* name) { return state[net.find(name)->index()]; };
     EXPECT_EQ(at("i"), 1 ^ a) << bits;
     EXPECT_EQ(at("f"), d) << bits;
@@ -222,16 +229,9 @@ TEST(DenseSweep, ManyShortGroupsKeepTheirArity) {
   const std::vector<std::uint32_t> ranks(nodes.size(), 1);
   const DenseSweep sweep(net, prog, nodes, ranks);
   EXPECT_EQ(sweep.runs(), 2u);  // not, buff | xor, and
-  std::vector<Value> scratch(net.max_arity());
   for (Value bits = 0; bits < 8; ++bits) {
     const Value a = bits & 1, b = (bits >> 1) & 1, c = bits >> 2;
-    State state = net.first_state();
-    state[net.find("a")->index()] = a;
-    state[net.find("b")->index()] = b;
-    state[net.find("c")->index()] = c;
-    std::vector<std::uint32_t> changes(net.var_count(), 0);
-    DenseSweep::Tact t{state.data(), changes.data(), true, scratch.data()};
-    sweep.run(t);
+    const State state = sweep_all(net, sweep, {"a", "b", "c"}, bits).state;
     EXPECT_EQ(state[net.find("i8")->index()], 1 ^ a) << bits;
     EXPECT_EQ(state[net.find("f6")->index()], b) << bits;
     EXPECT_EQ(state[net.find("x")->index()], a ^ b ^ c) << bits;
