@@ -128,8 +128,9 @@ constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetri
 // m - n more times, when m >= 2n - 1: the first argument then weighs w = m - n + 1 in the count
 // of ones and the others sum to at most n - 1 < w, so the count still tells which of them are 1
 // (by how many). Fewer runs: a run's entry and exit, and the indirect call, mostly cost more than
-// the loads of the repeats (run --passes 10, s, medians of 5: c432 0.0388 to 0.0362, c880 0.0802
-// to 0.0756, c3540 0.246 to 0.239, s1196 0.0963 to 0.0922; but c2670 0.210 to 0.219).
+// the loads of the repeats (run --passes 10, s, medians of 5, without a limit on the repeats: c432
+// 0.0388 to 0.0362, c880 0.0802 to 0.0756, c3540 0.246 to 0.239, s1196 0.0963 to 0.0922; but
+// c2670 0.210 to 0.219, which the limit below mends).
 std::uint32_t padded_table(Op op, unsigned n, unsigned m) {
   const std::uint32_t bits = *EvalProgram::ones_table(op, n);
   const unsigned w = m - n + 1;
@@ -177,8 +178,8 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
   };
   auto op = [&](std::size_t p) { return prog.op(nodes[p]); };
   // Per rank: its groups (one arity and operation) of kLongGroup nodes or more keep their
-  // operation's loop, which decodes no table; the shorter ones share table runs, one per arity in
-  // use (kHost), unless a run would hold a single group.
+  // operation's loop, which decodes no table; the shorter ones share table runs, one per arity
+  // that hosts some (hosts()), unless a run would hold a single group.
   std::vector<std::uint32_t> short_at[kMaxSymmetric + 1];  // positions, by arity
   for (std::size_t p = 0, end = 0; p < nodes.size(); p = end) {
     end = p;
