@@ -338,8 +338,8 @@ def report(a, circuits, started, loads):
             "yes" if c.checks and all(c.checks.values()) and not c.errors else
             "NO: " + "; ".join(c.errors)))
     # The medians hide how far apart the rounds were; on a shared machine that is the error bar.
-    lines += ["", "Range of the %d rounds (lowest - highest rate), for the spread behind each median:"
-              % a.repeat, "",
+    lines += ["", "Range of the %d rounds (lowest - highest rate), for the spread behind each "
+              "median:" % a.repeat, "",
               "| circuit | scalar | parallel | parallel x%d | Icarus | Verilator |" % a.streams,
               "|---|--:|--:|--:|--:|--:|"]
     for c in circuits:

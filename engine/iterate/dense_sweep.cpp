@@ -51,10 +51,11 @@ std::uint64_t fixed(const std::uint32_t* rec, const std::uint32_t* const end,
 // how many arguments are 1. So one loop per arity serves every operation (and, or, their
 // complements, xor, xnor, buf, inv), reading the value from a table of kMaxSymmetric + 1 bits in
 // the top bits of the node's record word. A run's entry and exit cost more than that decoding
-// when the run is short: a rank's groups of fewer than kLongGroup nodes of one operation and
-// arity share one such run (c880: 95 runs become 57; per vector, run --passes 20: c880 0.94 to
-// 0.81 us, s1196 1.25 to 1.00 us). Longer groups keep their operation's loop, three instructions
-// a node cheaper: tables everywhere made c6288 7% slower. 16 measured better than 8 or 32.
+// when the run is short: a rank's groups of fewer than kLongGroup nodes of one operation share
+// table runs (hosts(); before the padding, one run per arity: c880's 95 runs became 57, and per
+// vector, run --passes 20, c880 0.94 to 0.81 us, s1196 1.25 to 1.00 us). Longer groups keep their
+// operation's loop, three instructions a node cheaper: tables everywhere made c6288 7% slower.
+// 16 measured better than 8 or 32, and again than 24 or 32 with the padding.
 constexpr unsigned kMaxSymmetric = 4;
 constexpr unsigned kTableShift = 32 - (kMaxSymmetric + 1);
 constexpr std::uint32_t kNodeMask = (std::uint32_t{1} << kTableShift) - 1;
@@ -146,7 +147,7 @@ std::uint32_t padded_table(Op op, unsigned n, unsigned m) {
 // about 5 instructions (its index, value and flag loads), a run's entry and exit about 45; so a
 // host takes an arity's groups only while their repeats number fewer than kPadBudget (run
 // --passes 10, s, medians of 5, no limit / 16: c7552 0.440 / 0.428, c2670 0.211 / 0.202, s1196
-// 0.0905 / 0.0870; 9 and 32 measured between).
+// 0.0905 / 0.0870; 9 and 32 within 2.4% of 16, mostly slower).
 constexpr std::size_t kPadBudget = 16;
 
 std::array<unsigned, kMaxSymmetric + 1> hosts(const std::size_t (&groups)[kMaxSymmetric + 1],

@@ -1,13 +1,13 @@
 #pragma once
 // Private to engine/iterate: the levelized sweep (levelized_run.hpp) computed for every node of
-// the tact at once, for tacts where most nodes are pending anyway. A sparse sweep pays per event
-// for the branches it cannot predict: which node is next, which operation it has, whether its
-// value changed. Here every node is evaluated, in runs of one rank and arity (and mostly one
-// operation), each a loop without those branches. A node that is not pending (none of its arguments
-// changed in this tact) recomputes the value it has, since the start solved the system; so every
-// node commits what it computes, and its pending flag only decides whether it counts an evaluation.
-// The result (state, change counts, evaluations, steps) is the sparse sweep's exactly; only the
-// work differs.
+// the tact at once, for tacts where a tenth of the nodes or more are pending. A sparse sweep pays
+// per event for the branches it cannot predict: which node is next, whether its value changed,
+// which readers it has. Here every node is evaluated, in runs of one rank and width (one operation
+// and arity, or a table run of gates padded to its width), each a loop without those branches. A
+// node that is not pending (none of its arguments changed in this tact) recomputes the value it
+// has, since the start solved the system; so every node commits what it computes, and its pending
+// flag only decides whether it counts an evaluation. The result (state, change counts, evaluations,
+// steps) is the sparse sweep's exactly; only the work differs.
 //
 // The change counts are the pending flags: a node's count is written (0 or 1) before any reader
 // reads it, since readers have higher ranks, and the caller raises the counts of the inputs and

@@ -140,7 +140,7 @@ void LevelizedRun::build_gates() {
 // choice follows a moving average of the sweeps' evaluations rather than the last one. Measured
 // (run --passes 10, s, sparse / dense / the last sweep's fifth / the average's tenth): s9234
 // 0.36 / 0.56 / 0.36 / 0.37, s13207 0.87 / 0.79 / 0.88 / 0.85, s15850 0.92 / 0.93 / 0.91 / 0.94,
-// s38417 3.35 / 2.08 / 2.89 / 2.05, s38584 5.42 / 2.13 / 2.83 / 2.06. The first run evaluates
+// s38417 3.35 / 2.08 / 2.89 / 2.06, s38584 5.42 / 2.13 / 2.83 / 2.09. The first run evaluates
 // everything anyway. A changed node (possible through Iterator::run) would have its flag
 // overwritten before its readers see it, so such a run stays sparse.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {

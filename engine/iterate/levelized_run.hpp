@@ -12,9 +12,10 @@
 // the nodes in rank order, each evaluated at most once; then the nodes are numbered by rank
 // (positions) and the pending set is a bitmap over positions, scanned upwards, instead of buckets.
 // It computes what the buckets would, step for step (a step is a rank), with a fraction of the
-// bookkeeping per event. Within a rank the nodes are grouped by arity and operation, which makes
-// the evaluation's switch predictable. When most nodes are pending, the dense form
-// (dense_sweep.hpp) computes the same sweep without branches.
+// bookkeeping per event: a binary Boolean gate is read from its truth table (Gate), any other
+// node evaluated by the program. Within a rank the nodes are grouped by arity and operation, the
+// runs of the dense form (dense_sweep.hpp), which computes the same sweep without branches once a
+// tenth of the nodes are pending (on a moving average, sweep_densely()).
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -97,8 +98,8 @@ class LevelizedRun {
   // does not pay its 24 bytes a node): the node, and for a binary Boolean gate of 1 to 4
   // arguments its truth table over sum(arg_i << i), the arguments past its arity repeating the
   // first. Evaluated without the program's switch and argument loop, whose branches the events'
-  // order makes unpredictable (run --passes 10, s: s9234 0.358 to 0.345, s13207 0.863 to 0.852,
-  // s15850 0.943 to 0.918). Any other node: kNoTable, by the program.
+  // order makes unpredictable (run --passes 10, s, medians of 5: s9234 0.360 to 0.341, s13207
+  // 0.867 to 0.848, s15850 0.952 to 0.908). Any other node: kNoTable, by the program.
   static constexpr std::uint32_t kNoTable = ~std::uint32_t{0};
   struct Gate {
     std::uint32_t node = 0;
