@@ -15,7 +15,9 @@ using Op = EvalProgram::Op;
 // Per node: evaluate and commit. Branch-free, so a run costs the same whatever its values are:
 // committing only what changed (a conditional store) compiled to a branch that the values decide,
 // mispredicted for about every other node (c7552: 228 ms before, 87 ms after, perf stat).
-// Everything the loop reads comes in arguments, so it stays in registers.
+// Everything the loop reads comes in arguments, so it stays in registers. A binary node's values
+// are 0 and 1, so the change flag is old ^ new (one instruction where x != old took three; per
+// vector, callgrind: c7552 65,551 to 63,666 instructions, s1196 13,680 to 13,414).
 // A one-argument gate (buf, inv, or a one-argument and, or, xor or complement) is a bijection of
 // its argument's 0/1: once the start solved the system, and the flags of the inputs and registers
 // name those that took new values, its value changed exactly when its argument's did. That spares
@@ -39,7 +41,7 @@ std::uint64_t fixed(const std::uint32_t* rec, const std::uint32_t* const end,
     }
     x ^= kFlip;
     const std::uint32_t v = rec[0];
-    const auto c = follows_argument ? pending : static_cast<std::uint32_t>(x != state[v]);
+    const auto c = follows_argument ? pending : static_cast<std::uint32_t>(x ^ state[v]);
     state[v] = x;
     changes[v] = c;
     pending_nodes += pending;
@@ -76,7 +78,7 @@ std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end
     }
     const Value x = (rec[0] >> (kTableShift + ones)) & 1;
     const std::uint32_t v = rec[0] & kNodeMask;
-    const auto c = static_cast<std::uint32_t>(x != state[v]);
+    const auto c = static_cast<std::uint32_t>(x ^ state[v]);
     state[v] = x;
     changes[v] = c;
     pending_nodes += pending;

@@ -141,22 +141,30 @@ void LevelizedRun::build_gates() {
 // (run --passes 10, s, sparse / dense / the last sweep's fifth / the average's tenth): s9234
 // 0.36 / 0.56 / 0.36 / 0.37, s13207 0.87 / 0.79 / 0.88 / 0.85, s15850 0.92 / 0.93 / 0.91 / 0.94,
 // s38417 3.35 / 2.08 / 2.89 / 2.06, s38584 5.42 / 2.13 / 2.83 / 2.09. The first run evaluates
-// everything anyway. A changed node (possible through Iterator::run) would have its flag
-// overwritten before its readers see it, so such a run stays sparse.
+// everything anyway.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
-  if (changed == nullptr) return options_.sweep != SweepForm::sparse;
-  if (options_.sweep == SweepForm::sparse) return false;
-  for (VarId v : *changed)
-    if (net_.is_node(v)) return false;
-  return options_.sweep == SweepForm::dense ||
-         recent_evaluations_ * 10 >= kRecentWeight * node_at_.size();
+  if (options_.sweep != SweepForm::adaptive || changed == nullptr)
+    return options_.sweep != SweepForm::sparse;
+  return recent_evaluations_ * 10 >= kRecentWeight * node_at_.size();
 }
 
-void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
+// A changed node (possible through Iterator::run) would have its flag overwritten before its
+// readers see it, so such a run stays sparse: false, nothing done. The check rides on the loop
+// that raises the flags (a loop of its own cost c7552 about 900 instructions a vector).
+bool LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
   // The inputs' and registers' counts are the sweep's pending flags (dense_sweep.hpp) and zero
   // otherwise: an iteration changes nodes only.
-  if (changed != nullptr)
-    for (VarId v : *changed) r.changes[v.index()] = 1;
+  if (changed != nullptr) {
+    bool node = false;
+    for (VarId v : *changed) {
+      r.changes[v.index()] = 1;
+      node |= net_.is_node(v);
+    }
+    if (node) {
+      for (VarId v : *changed) r.changes[v.index()] = 0;
+      return false;
+    }
+  }
   DenseSweep::Tact t{r.state.data(), r.changes.data(), changed == nullptr, scratch_.data()};
   dense_->run(t);
   if (changed != nullptr)
@@ -165,10 +173,11 @@ void LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>*
   r.evaluations += t.evaluations;
   r.steps += t.steps;
   note_evaluations(t.evaluations, changed == nullptr);
+  return true;
 }
 
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
-  if (sweep_densely(changed)) return dense_sweep(r, changed);
+  if (sweep_densely(changed) && dense_sweep(r, changed)) return;
   if (counts_written_) {
     for (std::uint32_t v : node_at_) r.changes[v] = 0;
     counts_written_ = false;

@@ -48,7 +48,7 @@ class LevelizedRun {
   bool step(IterationResult& r);
   void sweep(IterationResult& r, const std::span<const VarId>* changed);
   bool sweep_densely(const std::span<const VarId>* changed) const;
-  void dense_sweep(IterationResult& r, const std::span<const VarId>* changed);
+  bool dense_sweep(IterationResult& r, const std::span<const VarId>* changed);
   void build_sweep();
   // Steps up to the end of the current round; true when the run ended (solved or failed).
   bool round(IterationResult& r);

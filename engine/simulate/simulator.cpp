@@ -22,6 +22,7 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       words += w;
     }
   memory_.resize(words);
+  copy_of_.assign(net.registers().size(), kNotCopy);
   for (std::uint32_t i = 0; i < net.registers().size(); ++i) {
     const VarId r = net.registers()[i];
     if (memory_at_[i] != kNoMemory) continue;
@@ -30,8 +31,13 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       checked_regs_.push_back(i);
     } else if (form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
                net.args(r).size() == 1) {
-      copy_regs_.push_back(i);
-      copy_from_.push_back(net.args(r)[0].index());
+      const VarId from = net.args(r)[0];
+      if (net.is_register(from)) {
+        copy_regs_.push_back(i);
+        copy_from_.push_back(from.index());
+      } else {
+        copy_of_[i] = from.index();
+      }
     } else {
       plain_regs_.push_back(i);
     }
@@ -60,7 +66,9 @@ void Simulator::reset(bool zero_registers) {
 const IterationResult& Simulator::settle(std::span<const Value> inputs) {
   State state = std::move(last_.state);
   const auto ins = net_.inputs();
-  commit(ins.first(std::min(ins.size(), inputs.size())), inputs.data(), state.data());
+  const Value* const values = inputs.data();
+  commit(ins.first(std::min(ins.size(), inputs.size())), state.data(),
+         [values](std::size_t i) { return values[i]; });
   if (active_ && active_->update(state, tact_))
     active_iterator_.emplace(net_, Trace::steps(active_->structure().rank_sets()), options_);
   solve(std::move(state));
@@ -114,7 +122,11 @@ bool Simulator::clock() {
   }
   if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
-  commit(regs, next, last_.state.data());
+  // A copy reads a variable that is no register, which the commit leaves as it is.
+  Value* const state = last_.state.data();
+  const std::uint32_t* const copy_of = copy_of_.data();
+  commit(regs, state,
+         [&](std::size_t i) { return copy_of[i] != kNotCopy ? state[copy_of[i]] : next[i]; });
   return true;
 }
 
@@ -122,20 +134,21 @@ bool Simulator::clock() {
 // (with a branch per register, s5378 took 3.8 us per tact instead of 3.55, run --passes 10).
 // Written through locals into a buffer that does not grow: resize() filled the new entries and
 // the stores made the compiler load each id twice.
-void Simulator::commit(std::span<const VarId> vars, const Value* values, Value* state) {
+template <class ValueOf>
+void Simulator::commit(std::span<const VarId> vars, Value* state, const ValueOf& value_of) {
   if (changed_.size() < changed_count_ + vars.size()) changed_.resize(changed_count_ + vars.size());
-  VarId* const out = changed_.data() + changed_count_;
+  VarId* const begin = changed_.data() + changed_count_;
+  VarId* out = begin;
   const VarId* const in = vars.data();
-  std::size_t k = 0;
   for (std::size_t i = 0, n = vars.size(); i < n; ++i) {
     const VarId id = in[i];
-    const Value x = values[i];
+    const Value x = value_of(i);
     Value& v = state[id.index()];
-    out[k] = id;
-    k += v != x;
+    *out = id;
+    out += v != x;
     v = x;
   }
-  changed_count_ += k;
+  changed_count_ += static_cast<std::size_t>(out - begin);
 }
 
 void Simulator::note_changed(VarId v) {

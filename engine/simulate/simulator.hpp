@@ -66,8 +66,9 @@ class Simulator {
 
  private:
   void solve(State state);
-  // Writes values[i] into vars[i] and appends those that changed to changed_.
-  void commit(std::span<const VarId> vars, const Value* values, Value* state);
+  // Writes value_of(i) into vars[i] and appends those that changed to changed_.
+  template <class ValueOf>
+  void commit(std::span<const VarId> vars, Value* state, const ValueOf& value_of);
 
   const Network& net_;
   std::optional<Iterator> iterator_;  // always set; replaced by set_trace
@@ -91,9 +92,15 @@ class Simulator {
   std::vector<Value> memory_;
   std::vector<std::size_t> memory_at_;
   // The ordinals of the registers without memory, by how clock() computes their next value: a
-  // copy of one variable (a binary buffer: a D flip-flop), the compiled program or the block
+  // copy of another register (a binary buffer: a D flip-flop), the compiled program or the block
   // (plain), or the block asked whether it refuses its arguments (checked).
   std::vector<std::uint32_t> copy_regs_, copy_from_, plain_regs_, checked_regs_;
+  // By register ordinal: for a binary buffer of a variable that is no register, that variable,
+  // which the commit copies without a pass through next_regs_ (it does not change during the
+  // commit; per tact, callgrind: s38417 300,454 to 295,589 instructions); kNotCopy for any other
+  // register.
+  static constexpr std::uint32_t kNotCopy = UINT32_MAX;
+  std::vector<std::uint32_t> copy_of_;
   // Active-structure mode: the tracker and the iterator of its ranked trace.
   std::unique_ptr<ActiveStructureTracker> active_;
   std::optional<Iterator> active_iterator_;

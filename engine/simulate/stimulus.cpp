@@ -99,8 +99,12 @@ bool Stimulus::fits_bytes(const Network& net) {
 std::span<const Value> Stimulus::tact(std::size_t t) const {
   if (!bytes_) return {wide_.data() + t * width_, width_};
   row_.resize(width_);
-  const std::uint8_t* v = narrow_.data() + t * width_;
-  for (std::size_t i = 0; i < width_; ++i) row_[i] = v[i];
+  // Through locals: a store through row_ might change width_, as far as the compiler knows, which
+  // kept the loop from being vectorized.
+  const std::size_t n = width_;
+  const std::uint8_t* const v = narrow_.data() + t * n;
+  Value* const row = row_.data();
+  for (std::size_t i = 0; i < n; ++i) row[i] = v[i];
   return row_;
 }
 
