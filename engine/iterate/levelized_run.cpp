@@ -179,7 +179,10 @@ bool LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>*
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
   if (sweep_densely(changed) && dense_sweep(r, changed)) return;
   if (counts_written_) {
-    for (std::uint32_t v : node_at_) r.changes[v] = 0;
+    // Every count: the others are zero anyway, and one fill costs less than a store per node
+    // through node_at_ (run --passes 10, s, medians of 5: s15850 0.930 to 0.917, s13207 0.869 to
+    // 0.854).
+    std::fill(r.changes.begin(), r.changes.end(), 0);
     counts_written_ = false;
   }
   if (gates_.empty()) build_gates();
