@@ -150,7 +150,8 @@ bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
 
 // A changed node (possible through Iterator::run) would have its flag overwritten before its
 // readers see it, so such a run stays sparse: false, nothing done. The check rides on the loop
-// that raises the flags (a loop of its own cost c7552 about 900 instructions a vector).
+// that raises the flags (per vector, callgrind, c7552: the check's own loop and the flags' loops
+// took 1,725 instructions, these two 1,443).
 bool LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>* changed) {
   // The inputs' and registers' counts are the sweep's pending flags (dense_sweep.hpp) and zero
   // otherwise: an iteration changes nodes only.
