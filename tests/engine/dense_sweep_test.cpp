@@ -277,6 +277,17 @@ TEST(DenseSweep, AChangedNodeIsHonoured) {
   IterationResult r = dense.run(s, changed);
   EXPECT_EQ(r.evaluations, 1u);  // z only
   EXPECT_EQ(r.state[net.find("z")->index()], s[net.find("y")->index()]);
+  // The dense form raised y's flag before it saw y was a node; the sparse run that took over
+  // counts only what the iteration changed, also when the run before it was sparse too (and so
+  // left no counts for it to clear).
+  EXPECT_EQ(r.changes[net.find("y")->index()], 0u);
+  EXPECT_EQ(r.changes[net.find("z")->index()], 1u);
+  State again = r.state;
+  again[net.find("y")->index()] ^= 1;
+  r = dense.run(again, changed);
+  EXPECT_EQ(r.evaluations, 1u);
+  EXPECT_EQ(r.changes[net.find("y")->index()], 0u);
+  EXPECT_EQ(r.changes[net.find("z")->index()], 1u);
 }
 
 }  // namespace
