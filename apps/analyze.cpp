@@ -3,6 +3,7 @@
 // of the core with its product of domain sizes, and the ranks of the cut graph. With --set (or
 // for a network without inputs) also the forced values: the input acyclic part evaluated in rank
 // order, which the inputs alone determine.
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <ostream>
 
@@ -112,7 +113,7 @@ class Analyze final : public Command {
         << (s.cut_exact() ? "exact" : "heuristic") << ")\n";
     std::string ranks;
     for (VarId v : net.nodes())
-      ranks += (ranks.empty() ? "" : " ") + net.name(v) + "=" + std::to_string(s.rank(v));
+      ranks += fmt::format("{}{}={}", ranks.empty() ? "" : " ", net.name(v), s.rank(v));
     out << "ranks: " << (ranks.empty() ? "-" : ranks) << " (" << s.rank_count() << " ranks)\n";
     if (forced) out << "forced: " << join_values(net, s.input_acyclic(), *forced) << "\n";
   }

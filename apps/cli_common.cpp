@@ -4,6 +4,7 @@
 // all of them (style rule 5: collect what you can and fail once).
 #include "apps/cli_common.hpp"
 
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <limits>
 
@@ -35,7 +36,7 @@ std::string input_list(const Network& net) {
   if (net.inputs().empty()) return "the network has no inputs";
   std::string s = "inputs: ";
   for (std::size_t i = 0; i < net.inputs().size(); ++i)
-    s += (i ? ", " : "") + net.name(net.inputs()[i]);
+    s.append(i ? ", " : "").append(net.name(net.inputs()[i]));
   return s;
 }
 
@@ -161,7 +162,7 @@ std::optional<State> input_state(const Network& net, const std::vector<std::stri
     if (!net.loc(in).to_string().empty()) notes.push_back("declared at " + net.loc(in).to_string());
     diags.error(
         codes::kMissingInput, {},
-        "input '" + net.name(in) + "' has no value (give it with --set " + net.name(in) + "=VALUE)",
+        fmt::format("input '{0}' has no value (give it with --set {0}=VALUE)", net.name(in)),
         std::move(notes));
     ok = false;
   }

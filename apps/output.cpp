@@ -1,6 +1,8 @@
 // Formatting of names, values and diagnostics for the terminal and for JSON (see output.hpp).
 #include "apps/output.hpp"
 
+#include <fmt/format.h>
+
 #include <ostream>
 
 namespace mvl::cli {
@@ -41,7 +43,7 @@ Json diagnostics_json(const Diagnostics& diags, std::span<const Json> details) {
 std::string join_names(const Network& net, std::span<const VarId> vars) {
   if (vars.empty()) return "-";
   std::string s;
-  for (std::size_t i = 0; i < vars.size(); ++i) s += (i ? ", " : "") + net.name(vars[i]);
+  for (std::size_t i = 0; i < vars.size(); ++i) s.append(i ? ", " : "").append(net.name(vars[i]));
   return s;
 }
 
@@ -50,7 +52,8 @@ std::string join_values(const Network& net, std::span<const VarId> vars,
   if (vars.empty()) return "-";
   std::string s;
   for (std::size_t i = 0; i < vars.size(); ++i)
-    s += (i ? " " : "") + net.name(vars[i]) + "=" + net.format(vars[i], state[vars[i].index()]);
+    s += fmt::format("{}{}={}", i ? " " : "", net.name(vars[i]),
+                     net.format(vars[i], state[vars[i].index()]));
   return s;
 }
 
@@ -98,7 +101,8 @@ static std::string argument_values(const Network& net, VarId node, std::span<con
                                    const char* separator) {
   std::string s;
   for (VarId a : net.args(node))
-    s += (s.empty() ? "" : separator) + net.name(a) + "=" + net.format(a, state[a.index()]);
+    s += fmt::format("{}{}={}", s.empty() ? "" : separator, net.name(a),
+                     net.format(a, state[a.index()]));
   return s;
 }
 
@@ -109,7 +113,7 @@ DetailedDiagnostic failure_report(const Network& net, const IterationResult& r,
   std::string args;
   for (VarId a : net.args(v)) {
     if (!args.empty()) args += ", ";
-    args += net.name(a) + "=" + net.format(a, r.state[a.index()]);
+    args += fmt::format("{}={}", net.name(a), net.format(a, r.state[a.index()]));
     if (drivers) args += " (" + net.block_kind(a) + ")";
   }
   DetailedDiagnostic out{Diagnostic{}, std::move(context)};
@@ -117,9 +121,9 @@ DetailedDiagnostic failure_report(const Network& net, const IterationResult& r,
   Json& j = out.details;
   d.code = drivers ? codes::kConflict : codes::kForbidden;
   d.loc = net.loc(v);
-  d.message = prefix + (drivers ? "node '" + net.name(v) + "': " + r.failure
-                                : "the block '" + net.block_kind(v) + "' of '" + net.name(v) +
-                                      "' refuses its arguments: " + r.failure);
+  d.message = prefix + (drivers ? fmt::format("node '{}': {}", net.name(v), r.failure)
+                                : fmt::format("the block '{}' of '{}' refuses its arguments: {}",
+                                              net.block_kind(v), net.name(v), r.failure));
   d.notes.push_back((drivers ? "drivers: " : "arguments: ") + (args.empty() ? "-" : args));
   j["node"] = net.name(v);
   if (drivers) {
@@ -130,8 +134,8 @@ DetailedDiagnostic failure_report(const Network& net, const IterationResult& r,
     for (VarId a : net.args(v)) {
       const bool has_block = !net.is_input(a);
       if (has_block)
-        d.notes.push_back(net.name(a) + " = " + net.block_kind(a) + "(" +
-                          argument_values(net, a, r.state, ", ") + ")");
+        d.notes.push_back(fmt::format("{} = {}({})", net.name(a), net.block_kind(a),
+                                      argument_values(net, a, r.state, ", ")));
       Json item;
       item["name"] = net.name(a);
       item["value"] = net.format(a, r.state[a.index()]);
@@ -141,7 +145,7 @@ DetailedDiagnostic failure_report(const Network& net, const IterationResult& r,
     }
     j["drivers"] = std::move(list);
   } else {
-    d.notes.push_back("state: " + net.name(v) + "=" + net.format(v, r.state[v.index()]));
+    d.notes.push_back(fmt::format("state: {}={}", net.name(v), net.format(v, r.state[v.index()])));
     j["block"] = net.block_kind(v);
     j["reason"] = r.failure;
     j["inputs"] = values_json(net, net.args(v), r.state);
@@ -159,15 +163,15 @@ Diagnostic failure_diagnostic(const Network& net, const IterationResult& r,
 std::string cycle_path(const Network& net, std::span<const VarId> cycle) {
   if (cycle.empty()) return "-";
   std::string s;
-  for (VarId v : cycle) s += net.name(v) + " -> ";
-  return s + net.name(cycle.front());
+  for (VarId v : cycle) s.append(net.name(v)).append(" -> ");
+  return s.append(net.name(cycle.front()));
 }
 
 std::string report_state(const Network& net, const OscillationReport& report, std::size_t i) {
   std::string s;
   for (std::size_t k = 0; k < report.oscillating.size(); ++k) {
     const VarId v = report.oscillating[k];
-    s += (k ? " " : "") + net.name(v) + "=" + net.format(v, report.states[i][k]);
+    s += fmt::format("{}{}={}", k ? " " : "", net.name(v), net.format(v, report.states[i][k]));
   }
   return s;
 }

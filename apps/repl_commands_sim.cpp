@@ -67,11 +67,13 @@ void cmd_set(ReplSession& s, const ReplArgs& a, ReplReply& r) {
     auto var = find_variable(net, item.substr(0, eq), &error);
     if (!var) return r.fail(error);
     if (net.is_node(*var))
-      return r.fail("'" + net.name(*var) +
-                    "' is a node: set gives values to inputs (and registers), nodes follow");
+      return r.fail(
+          fmt::format("'{}' is a node: set gives values to inputs (and registers), nodes follow",
+                      net.name(*var)));
     if (net.is_register(*var) && s.in_tact())
-      return r.fail("a tact is being shown by substep: finish it with step before setting '" +
-                    net.name(*var) + "'");
+      return r.fail(
+          fmt::format("a tact is being shown by substep: finish it with step before setting '{}'",
+                      net.name(*var)));
     auto value = parse_value(net, *var, item.substr(eq + 1), &error);
     if (!value) return r.fail(error);
     changes.push_back({*var, *value});

@@ -49,7 +49,7 @@ void cmd_print(ReplSession& s, const ReplArgs& a, ReplReply& r) {
     vars = std::move(*named);
   }
   const State state = s.view();
-  for (VarId v : vars) r.line(net.name(v) + "=" + net.format(v, state[v.index()]));
+  for (VarId v : vars) r.line(fmt::format("{}={}", net.name(v), net.format(v, state[v.index()])));
   r.json()["values"] = values_json(net, vars, state);
 }
 
@@ -84,10 +84,10 @@ void cmd_show(ReplSession& s, const ReplArgs& a, ReplReply& r) {
   const char* kind = net.is_input(v) ? "input" : net.is_register(v) ? "register" : "node";
   j["kind"] = kind;
   if (net.is_input(v)) {
-    r.line(net.name(v) + ": input");
+    r.line(fmt::format("{}: input", net.name(v)));
   } else {
     std::string args;
-    for (VarId x : net.args(v)) args += (args.empty() ? "" : ", ") + net.name(x);
+    for (VarId x : net.args(v)) args.append(args.empty() ? "" : ", ").append(net.name(x));
     r.line(fmt::format("{} = {}({})", net.name(v), net.block_kind(v), args));
     std::string where = kind;
     if (net.is_node(v)) {
@@ -144,7 +144,7 @@ std::string period_text(const Network& net, const Trace& trace, std::size_t widt
     s += "{";
     for (std::size_t i = 0; i < step.size(); ++i) {
       if (s.size() > width) return s + "...";
-      s += (i ? "," : "") + net.name(step[i]);
+      s.append(i ? "," : "").append(net.name(step[i]));
     }
     s += "}";
   }

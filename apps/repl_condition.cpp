@@ -4,6 +4,8 @@
 // "stpe" suggests "step", "x99" suggests "x9", but an unrelated word suggests nothing).
 #include "apps/repl_condition.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "apps/cli_common.hpp"
@@ -56,7 +58,7 @@ std::optional<VarId> find_variable(const Network& net, std::string_view name, st
   if (auto v = net.find(name)) return v;
   std::vector<std::string> names;
   names.reserve(net.var_count());
-  for (std::uint32_t i = 0; i < net.var_count(); ++i) names.push_back(net.name(VarId(i)));
+  for (std::uint32_t i = 0; i < net.var_count(); ++i) names.emplace_back(net.name(VarId(i)));
   std::string near = closest(name, names);
   *error = "unknown node '" + std::string(name) + "'";
   if (!near.empty()) *error += " (did you mean '" + near + "'?)";
@@ -67,8 +69,8 @@ std::optional<Value> parse_value(const Network& net, VarId v, std::string_view t
                                  std::string* error) {
   const Domain& d = net.domain(v);
   if (auto code = d.parse(text)) return code;
-  *error = "'" + std::string(text) + "' is not a value of domain '" + d.name() + "' of '" +
-           net.name(v) + "' (values: " + domain_values(d) + ")";
+  *error = fmt::format("'{}' is not a value of domain '{}' of '{}' (values: {})", text, d.name(),
+                       net.name(v), domain_values(d));
   return std::nullopt;
 }
 
@@ -82,7 +84,7 @@ std::string Condition::text(const Network& net) const {
   std::string s;
   for (const auto& t : terms) {
     if (!s.empty()) s += " && ";
-    s += net.name(t.var) + (t.equal ? "=" : "!=") + net.format(t.var, t.value);
+    s += fmt::format("{}{}{}", net.name(t.var), t.equal ? "=" : "!=", net.format(t.var, t.value));
   }
   return s;
 }

@@ -51,7 +51,7 @@ std::string short_list(const Network& net, std::span<const VarId> vars, std::siz
   if (vars.empty()) return "-";
   std::string s;
   for (std::size_t i = 0; i < vars.size() && i < shown; ++i)
-    s += (i ? ", " : "") + net.name(vars[i]);
+    s.append(i ? ", " : "").append(net.name(vars[i]));
   if (vars.size() > shown) s += ", ... (" + std::to_string(vars.size()) + " in all)";
   return s;
 }
@@ -127,8 +127,8 @@ std::vector<std::string> ReplSession::complete(std::string_view before_cursor,
   std::string_view head = before_cursor.substr(0, start);
   std::vector<std::string> out;
   const bool first_word = trim(head).empty();
-  auto add = [&](const std::string& candidate) {
-    if (starts_with(candidate, word)) out.push_back(candidate);
+  auto add = [&](std::string_view candidate) {
+    if (starts_with(candidate, word)) out.emplace_back(candidate);
   };
   if (first_word) {
     for (const auto& s : ReplRegistry::builtin().spellings()) add(s);

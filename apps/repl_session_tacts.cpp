@@ -109,7 +109,8 @@ bool ReplSession::reveal_step(ReplReply& reply, Json& sj) {
   const std::uint64_t tact = sim_.tact() - 1;
   std::string changes;
   for (std::size_t k = 0; k < changed.size() && k < kChangesShown; ++k)
-    changes += (k ? " " : "") + net_.name(changed[k]) + "=" + net_.format(changed[k], values[k]);
+    changes += fmt::format("{}{}={}", k ? " " : "", net_.name(changed[k]),
+                           net_.format(changed[k], values[k]));
   if (changed.size() > kChangesShown) changes += fmt::format(" ... ({} in all)", changed.size());
   reply.line(fmt::format("tact {} step {}: evaluated {}; changed {}", tact, rec.number(i),
                          short_list(net_, rec.evaluated(i), kNamesShown),

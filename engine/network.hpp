@@ -5,9 +5,10 @@
 // and take the value of their own next-state equation at the tact boundary; within a tact they
 // are fixed like inputs, so the equations of system (2) are those of the nodes alone. Arguments
 // and fanouts are compressed arrays (CSR) indexed by VarId. Built once by NetworkBuilder,
-// immutable afterwards. A gate costs about 90 bytes, its net included: a flat name index, a line
-// and column per variable (the file per run of variables), a block kind id, and one block object
-// for all the nodes whose blocks would be equal (Block::shareable).
+// immutable afterwards. A gate costs about 75 bytes, its net included: the names in one array
+// (name_table.hpp) with a flat index over them, a line and column per variable (the file per run
+// of variables), a block kind id, and one block object for all the nodes whose blocks would be
+// equal (Block::shareable).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "engine/domain.hpp"
 #include "engine/ids.hpp"
 #include "engine/name_index.hpp"
+#include "engine/name_table.hpp"
 #include "engine/value.hpp"
 
 namespace mvl {
@@ -50,7 +52,7 @@ class Network {
   // (0 and false for a variable that is not a register)
   Value initial_value(VarId reg) const;
   bool initial_given(VarId reg) const;
-  const std::string& name(VarId v) const { return names_[v.index()]; }
+  std::string_view name(VarId v) const { return names_[v.index()]; }
   std::optional<VarId> find(std::string_view name) const;
   SourceLoc loc(VarId v) const;
 
@@ -117,7 +119,7 @@ class Network {
   // variable.
   std::size_t register_ordinal(VarId reg) const;
 
-  std::vector<std::string> names_;
+  NameTable names_;
   NameIndex by_name_;  // VarId indices by names_
   std::vector<LineColumn> locs_;
   std::vector<std::string> files_;

@@ -53,11 +53,11 @@ class SharedBlocks {
 // arrays of a million gates took a third of the load in page faults, where one 2 MB page stands
 // for 512 of them. Small arrays are left alone; a partly used 2 MB page at an array's end keeps at
 // most 2 MB resident that the array does not fill.
-template <class T>
-void reserve_huge(std::vector<T>& v, std::size_t count) {
+template <class Array>
+void reserve_huge(Array& v, std::size_t count) {
   v.reserve(count);
 #ifdef MADV_HUGEPAGE
-  const std::size_t bytes = v.capacity() * sizeof(T);
+  const std::size_t bytes = v.capacity() * sizeof(typename Array::value_type);
   if (bytes < (std::size_t{4} << 20)) return;
   const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
   const auto start = reinterpret_cast<std::uintptr_t>(v.data());
@@ -163,10 +163,14 @@ std::uint32_t NetworkBuilder::kind_id(std::string_view kind) {
   return static_cast<std::uint32_t>(kind_names_.size() - 1);
 }
 
-void NetworkBuilder::push_var(std::string name, DomainId domain, VarKind kind, const Where& at) {
+void NetworkBuilder::push_var(std::string_view name, DomainId domain, VarKind kind,
+                              const Where& at) {
   if (file_runs_.empty() || file_runs_.back().file != at.file)
     file_runs_.push_back({static_cast<std::uint32_t>(names_.size()), at.file});
-  names_.push_back(std::move(name));
+  if (!names_.push_back(name)) {
+    names_full_ = true;
+    names_.push_back({});
+  }
   locs_.push_back({at.line, at.column});
   domain_.push_back(domain);
   kinds_.push_back(kind);
@@ -215,7 +219,7 @@ void NetworkBuilder::push_arg(VarId id) {
 
 void NetworkBuilder::add_var(std::string name, DomainId domain, VarKind kind, EquationSpec equation,
                              std::optional<BlockParam> init, const SourceLoc& loc) {
-  push_var(std::move(name), domain, kind, where(loc));
+  push_var(name, domain, kind, where(loc));
   PendingEquation eq;
   if (kind != VarKind::input) {
     eq.kind = kind_id(equation.kind);
@@ -248,8 +252,7 @@ void NetworkBuilder::add_gate(std::string_view name, DomainId domain, std::strin
                               std::span<const GateArg> args, const std::string& file, GatePos at,
                               GatePos kind_at, std::optional<BlockParam> init) {
   const std::uint32_t f = file_id(file);
-  push_var(std::string(name), domain, init ? VarKind::state : VarKind::node,
-           Where{f, at.line, at.column});
+  push_var(name, domain, init ? VarKind::state : VarKind::node, Where{f, at.line, at.column});
   PendingEquation eq;
   eq.kind = kind_id(kind);
   eq.at = Where{f, kind_at.line, kind_at.column};
@@ -265,8 +268,9 @@ void NetworkBuilder::add_output(std::string name, SourceLoc loc) {
   outputs_.push_back(PendingOutput{std::move(name), where(loc)});
 }
 
-void NetworkBuilder::reserve(std::size_t vars, std::size_t args) {
-  reserve_huge(names_, vars);
+void NetworkBuilder::reserve(std::size_t vars, std::size_t args, std::size_t name_chars) {
+  reserve_huge(names_.offset_array(), vars);
+  reserve_huge(names_.char_array(), name_chars);
   reserve_huge(locs_, vars);
   reserve_huge(domain_, vars);
   reserve_huge(kinds_, vars);
@@ -292,7 +296,7 @@ Value NetworkBuilder::initial_value(std::size_t var, Diagnostics& diags) const {
 void NetworkBuilder::split_drivers() {
   std::unordered_map<std::string, std::vector<std::size_t>> defs;
   for (std::size_t i = 0; i < names_.size(); ++i)
-    if (kinds_[i] == VarKind::node) defs[names_[i]].push_back(i);
+    if (kinds_[i] == VarKind::node) defs[std::string(names_[i])].push_back(i);
   // In order of first definition, so that the result does not depend on the hash map.
   std::vector<const std::vector<std::size_t>*> several;
   for (const auto& [name, list] : defs)
@@ -303,6 +307,7 @@ void NetworkBuilder::split_drivers() {
   // An argument added so far that names a split node was resolved to its first driver.
   const std::size_t args_before = arg_ids_.size();
   std::unordered_map<std::uint32_t, VarId> resolution_of;
+  std::vector<std::pair<std::uint32_t, std::string>> suffixes;
   for (const auto* list : several) {
     const std::size_t first = list->front();
     const Domain& d = *domains_[domain_[first].index()];
@@ -313,17 +318,19 @@ void NetworkBuilder::split_drivers() {
     PendingEquation eq;
     eq.kind = resolve;
     eq.at = var_at(first);
-    const std::string name = names_[first];
+    const std::string name(names_[first]);
     resolution_of.emplace(static_cast<std::uint32_t>(first),
                           VarId(static_cast<std::uint32_t>(names_.size())));
     push_var(name, domain_[first], VarKind::node, var_at(first));
     for (std::size_t k = 0; k < list->size(); ++k) {
       const std::size_t driver = (*list)[k];
-      names_[driver] += "#" + std::to_string(k + 1);
+      suffixes.emplace_back(static_cast<std::uint32_t>(driver), "#" + std::to_string(k + 1));
       push_arg(VarId(static_cast<std::uint32_t>(driver)));
     }
     equations_.push_back(eq);
   }
+  std::sort(suffixes.begin(), suffixes.end());
+  if (!names_.append_suffixes(suffixes)) names_full_ = true;
   for (std::size_t k = 0; k < args_before; ++k)
     if (auto it = resolution_of.find(arg_ids_[k].index()); it != resolution_of.end())
       arg_ids_[k] = it->second;
@@ -366,6 +373,13 @@ void NetworkBuilder::resolve_later_args() {
 std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   const std::size_t errors_before = diags.error_count();
   Network net;
+  if (names_full_) {
+    diags.error(codes::kLimit, SourceLoc{},
+                fmt::format("the names of the variables take {} bytes or more, more than a network "
+                            "holds",
+                            NameTable::kMaxChars));
+    return std::nullopt;
+  }
   // 0. A node defined several times in a domain with a resolution has several drivers.
   // 1. Unique names; ids in order of declaration. The names were indexed as they were added;
   //    duplicates are rare: the names are indexed again, reporting, only when there is one.
@@ -420,7 +434,7 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   for (std::size_t i = 0; i < n; ++i) {
     const PendingEquation& eq = equations_[i];
     const VarKind var_kind = kinds_[i];
-    const std::string& name = names_[i];
+    const std::string_view name = names_[i];
     VarId id(static_cast<std::uint32_t>(i));
     (var_kind == VarKind::input  ? net.inputs_
      : var_kind == VarKind::node ? net.nodes_

@@ -21,6 +21,7 @@
 #include "engine/domain_library.hpp"
 #include "engine/ids.hpp"
 #include "engine/name_index.hpp"
+#include "engine/name_table.hpp"
 #include "engine/network.hpp"
 
 namespace mvl {
@@ -79,8 +80,9 @@ class NetworkBuilder {
                 std::span<const GateArg> args, const std::string& file, GatePos at, GatePos kind_at,
                 std::optional<BlockParam> init = std::nullopt);
 
-  // Room for this many variables and arguments, when a reader can tell (a count of lines).
-  void reserve(std::size_t vars, std::size_t args);
+  // Room for this many variables, arguments and characters of names, when a reader can tell (a
+  // count of lines, the size of the text).
+  void reserve(std::size_t vars, std::size_t args, std::size_t name_chars);
 
   // Checks everything and builds; std::nullopt when any error was added to diags. Once: the
   // builder gives its names to the network.
@@ -120,7 +122,7 @@ class NetworkBuilder {
                std::optional<BlockParam> init, const SourceLoc& loc);
   // Appends a variable's name (indexed with the next variable or by build()), kind, domain and
   // location (the per-variable arrays the network takes over), with no arguments yet.
-  void push_var(std::string name, DomainId domain, VarKind kind, const Where& at);
+  void push_var(std::string_view name, DomainId domain, VarKind kind, const Where& at);
   // Appends an argument of the last variable, resolved now when its name is defined already.
   void push_arg(std::string_view name, const Where& at);
   void push_arg(VarId id);
@@ -152,7 +154,8 @@ class NetworkBuilder {
   std::vector<std::shared_ptr<const Domain>> domains_;
   std::vector<SourceLoc> domain_locs_;
   // By variable, moved into the network by build().
-  std::vector<std::string> names_;
+  NameTable names_;
+  bool names_full_ = false;  // a name was left out: NameTable::kMaxChars (reported by build())
   std::vector<Network::LineColumn> locs_;
   std::vector<Network::FileRun> file_runs_;
   std::vector<DomainId> domain_;

@@ -142,7 +142,7 @@ class TraceParser {
     if (missing.empty()) return;
     std::string list;
     for (std::size_t k = 0; k < missing.size() && k < kListedUncovered; ++k)
-      list += (k == 0 ? "" : ", ") + net_.name(missing[k]);
+      list.append(k == 0 ? "" : ", ").append(net_.name(missing[k]));
     if (missing.size() > kListedUncovered)
       list += " and " + std::to_string(missing.size() - kListedUncovered) + " more";
     error("trace does not recompute every node; " + std::to_string(missing.size()) +

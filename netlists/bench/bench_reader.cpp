@@ -49,9 +49,10 @@ class BenchParser {
  public:
   BenchParser(std::string_view text, const std::string& file, Diagnostics& diags)
       : lex_(text, file, kRules), diags_(diags), errors_before_(diags.error_count()) {
-    // One variable a line at most; gates of ISCAS and generated netlists have a few arguments.
+    // One variable a line at most; gates of ISCAS and generated netlists have a few arguments;
+    // the names are some of the text.
     const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
-    builder_.reserve(lines, 3 * lines);
+    builder_.reserve(lines, 3 * lines, text.size());
   }
 
   bool parse() {

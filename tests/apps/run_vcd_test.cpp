@@ -212,7 +212,8 @@ void expect_tact_values(const Case& c, const Waveform& w, std::uint64_t offset) 
   for (std::size_t t = 0; t < c.states.size(); ++t)
     for (std::size_t i = 0; i < c.net.var_count(); ++i) {
       const VarId v(static_cast<std::uint32_t>(i));
-      ASSERT_EQ(w.at(c.net.name(v), t * 100 + offset), lower(c.net.format(v, c.states[t][i])))
+      ASSERT_EQ(w.at(std::string(c.net.name(v)), t * 100 + offset),
+                lower(c.net.format(v, c.states[t][i])))
           << c.net.name(v) << " in tact " << t;
     }
 }
@@ -259,7 +260,8 @@ TEST(RunVcd, StepsKeepTheSettledValuesAtTheEndOfEachTact) {
   // At a tact start the inputs already have the tact's values.
   for (std::size_t t = 0; t < c.states.size(); ++t)
     for (VarId in : c.net.inputs())
-      EXPECT_EQ(back.at(c.net.name(in), t * 100), lower(c.net.format(in, c.states[t][in.index()])));
+      EXPECT_EQ(back.at(std::string(c.net.name(in)), t * 100),
+                lower(c.net.format(in, c.states[t][in.index()])));
   EXPECT_NE(read_all(vcd).find("$timescale\n\t10ps\n$end\n"), std::string::npos);
 }
 

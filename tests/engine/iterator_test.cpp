@@ -59,7 +59,7 @@ State state_of(const Network& net, std::string_view node_bits, std::string_view 
 
 std::string names(const Network& net, std::span<const VarId> vars) {
   std::string s;
-  for (VarId v : vars) s += (s.empty() ? "" : ",") + net.name(v);
+  for (VarId v : vars) s.append(s.empty() ? "" : ",").append(net.name(v));
   return s;
 }
 

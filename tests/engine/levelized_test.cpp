@@ -181,7 +181,7 @@ TEST(Levelized, RingOfThreeInvertersOscillatesWithACycleOfTwoRounds) {
   IterationResult r = Iterator(net, levelized(net), o).run(net.first_state());
   ASSERT_EQ(r.status, IterationStatus::oscillation);
   std::vector<std::string> names;
-  for (VarId v : r.oscillating) names.push_back(net.name(v));
+  for (VarId v : r.oscillating) names.emplace_back(net.name(v));
   EXPECT_EQ(names, (std::vector<std::string>{"a", "b", "c"}));
   // Whichever node is cut, each round flips all three: two round-start states, complements.
   ASSERT_EQ(r.cycle.size(), 2u);

@@ -1,7 +1,7 @@
-// The compact storage of a Network: the flat name index, locations as file runs, register initial
-// values by register, and blocks shared between nodes of one kind and domains, which compute what
-// a block of their own computed; arguments resolved as they are added or at build(), whatever the
-// order of the definitions, to the same network.
+// The compact storage of a Network: the names in one array, the flat name index, locations as file
+// runs, register initial values by register, and blocks shared between nodes of one kind and
+// domains, which compute what a block of their own computed; arguments resolved as they are added
+// or at build(), whatever the order of the definitions, to the same network.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/name_index.hpp"
+#include "engine/name_table.hpp"
 #include "engine/network_builder.hpp"
 #include "netlists/bench/bench_reader.hpp"
 #include "support/strict_bus.hpp"
@@ -64,6 +65,37 @@ TEST(NetworkStorage, NameIndexFilledToItsSize) {
       EXPECT_EQ(index.insert(0, names[count - 1], name_of), count - 1);
     }
   }
+}
+
+// Names of every length (empty, within and past std::string's 15 inline characters) read back
+// as added; suffixes given to the first, a middle and the last name change those alone; a table
+// moved from is empty.
+TEST(NetworkStorage, NameTableKeepsEveryName) {
+  std::vector<std::string> names;
+  for (std::size_t length : {0, 1, 7, 15, 16, 200, 3})
+    for (char c : {'a', 'b'}) names.push_back(std::string(length, c));
+  NameTable table;
+  EXPECT_TRUE(table.empty());
+  for (const auto& n : names) ASSERT_TRUE(table.push_back(n));
+  ASSERT_EQ(table.size(), names.size());
+  EXPECT_EQ(table.back(), names.back());
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(table[i], names[i]) << i;
+    chars += names[i].size();
+  }
+  EXPECT_EQ(table.chars(), chars);
+
+  const std::vector<std::pair<std::uint32_t, std::string>> suffixes{
+      {0, "#1"}, {5, "#2"}, {static_cast<std::uint32_t>(names.size() - 1), "#3"}};
+  ASSERT_TRUE(table.append_suffixes(suffixes));
+  for (const auto& [i, suffix] : suffixes) names[i] += suffix;
+  ASSERT_EQ(table.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) EXPECT_EQ(table[i], names[i]) << i;
+
+  NameTable moved = std::move(table);
+  EXPECT_EQ(moved[5], names[5]);
+  EXPECT_EQ(table.size(), 0u);  // NOLINT(bugprone-use-after-move): a moved-from table is empty
 }
 
 TEST(NetworkStorage, NameIndexFindsEveryNameAndNoOther) {
@@ -199,12 +231,12 @@ std::map<std::string, std::string> by_name(const Network& net) {
     const VarId v(static_cast<std::uint32_t>(i));
     std::string s = std::to_string(static_cast<int>(net.kind(v))) + " " + net.block_kind(v) + "(";
     if (!net.is_input(v))
-      for (VarId a : net.args(v)) s += net.name(a) + ",";
+      for (VarId a : net.args(v)) s.append(net.name(a)).append(",");
     std::set<std::string> readers;
-    for (VarId r : net.fanout(v)) readers.insert(net.name(r));
+    for (VarId r : net.fanout(v)) readers.emplace(net.name(r));
     s += ") read by";
     for (const auto& r : readers) s += " " + r;
-    shape[net.name(v)] = s;
+    shape[std::string(net.name(v))] = s;
   }
   return shape;
 }
@@ -347,7 +379,7 @@ TEST(NetworkStorage, NameIndexGrowsAsNamesCome) {
     NetworkBuilder b;
     const std::size_t count = 5000;
     for (std::size_t i = 0; i < count; ++i) {
-      if (reserve_at != 0 && i == reserve_at) b.reserve(reserve_at == 10 ? 100 : 6000, 0);
+      if (reserve_at != 0 && i == reserve_at) b.reserve(reserve_at == 10 ? 100 : 6000, 0, 0);
       if (i < 2) {
         b.add_input("v" + std::to_string(i), b.bit_domain(), {});
         continue;

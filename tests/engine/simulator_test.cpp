@@ -64,7 +64,7 @@ std::vector<std::string> run_without_inputs(Simulator& sim, int tacts) {
 
 std::string names(const Network& net, std::span<const VarId> vars) {
   std::string s;
-  for (VarId v : vars) s += (s.empty() ? "" : " ") + net.name(v);
+  for (VarId v : vars) s.append(s.empty() ? "" : " ").append(net.name(v));
   return s;
 }
 

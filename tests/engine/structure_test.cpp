@@ -56,13 +56,13 @@ class Net {
 
 std::vector<std::string> names(const Network& net, const std::vector<VarId>& vars) {
   std::vector<std::string> out;
-  for (VarId v : vars) out.push_back(net.name(v));
+  for (VarId v : vars) out.emplace_back(net.name(v));
   return out;
 }
 
 std::map<std::string, std::uint32_t> rank_table(const Network& net, const Structure& s) {
   std::map<std::string, std::uint32_t> out;
-  for (VarId v : net.nodes()) out[net.name(v)] = s.rank(v);
+  for (VarId v : net.nodes()) out[std::string(net.name(v))] = s.rank(v);
   return out;
 }
 

@@ -36,7 +36,7 @@ std::string names(const Network& net, const Trace& t) {
   std::string s;
   for (const auto& j : t.period()) {
     s += '{';
-    for (std::size_t i = 0; i < j.size(); ++i) s += (i ? "," : "") + net.name(j[i]);
+    for (std::size_t i = 0; i < j.size(); ++i) s.append(i ? "," : "").append(net.name(j[i]));
     s += '}';
   }
   return s;

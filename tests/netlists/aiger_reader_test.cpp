@@ -57,11 +57,11 @@ std::string describe(const Network& net) {
     }
     s += (net.is_register(v) ? " register init " + std::to_string(net.initial_value(v)) : "") +
          " = " + net.block_kind(v) + "(";
-    for (VarId a : net.args(v)) s += net.name(a) + ",";
+    for (VarId a : net.args(v)) s.append(net.name(a)).append(",");
     s += ")\n";
   }
   s += "outputs:";
-  for (VarId o : net.outputs()) s += " " + net.name(o);
+  for (VarId o : net.outputs()) s.append(" ").append(net.name(o));
   return s;
 }
 

@@ -226,7 +226,7 @@ inline void compare_aiger_blif(const std::string& name) {
   ASSERT_TRUE(aig.has_value() && blif.has_value()) << diags.to_string();
   auto names = [](const Network& net, std::span<const VarId> ids) {
     std::vector<std::string> out;
-    for (VarId v : ids) out.push_back(net.name(v));
+    for (VarId v : ids) out.emplace_back(net.name(v));
     return out;
   };
   ASSERT_EQ(names(*aig, aig->inputs()), names(*blif, blif->inputs()));

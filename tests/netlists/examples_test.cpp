@@ -76,7 +76,7 @@ std::set<std::string> nodes_on_cycles(const Network& net) {
         for (std::size_t j = 0; j < n; ++j) reach[i][j] |= reach[k][j];
   std::set<std::string> out;
   for (VarId v : net.nodes())
-    if (reach[v.index()][v.index()]) out.insert(net.name(v));
+    if (reach[v.index()][v.index()]) out.emplace(net.name(v));
   return out;
 }
 

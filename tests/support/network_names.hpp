@@ -13,7 +13,7 @@ namespace mvl::test {
 
 inline std::vector<std::string> names(const Network& net, std::span<const VarId> ids) {
   std::vector<std::string> out;
-  for (VarId v : ids) out.push_back(net.name(v));
+  for (VarId v : ids) out.emplace_back(net.name(v));
   return out;
 }
 

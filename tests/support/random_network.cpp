@@ -211,7 +211,7 @@ std::string to_native_text(const Network& net) {
     out += fmt::format("input {} : {}\n", net.name(v), net.domain(v).name());
   for (VarId v : net.nodes()) {
     std::vector<std::string> names;
-    for (VarId a : net.args(v)) names.push_back(net.name(a));
+    for (VarId a : net.args(v)) names.emplace_back(net.name(a));
     out += fmt::format("node {} : {} = {}({})", net.name(v), net.domain(v).name(),
                        net.block_kind(v), fmt::join(names, ", "));
     if (net.block_kind(v) != "table") {
