@@ -76,7 +76,7 @@ EvalProgram::EvalProgram(const Network& net) : net_(&net), args_(net.all_args().
   };
   for (VarId v : net.nodes()) compile(v);
   for (VarId v : net.registers()) compile(v);
-  dedup_ = {};  // only needed while building
+  decltype(dedup_)().swap(dedup_);  // only needed while building
 }
 
 bool EvalProgram::try_tabulate(VarId node, std::uint64_t& budget) {

@@ -59,12 +59,11 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
     levels = std::max(levels, rk);
   }
   scratch_.resize(std::max<std::size_t>(net.max_arity(), 1));
-  touched_.assign(vars, 0);
   build_sweep();
   // The sweep needs none of the buckets (nor the ranks by VarId: rank_end_ has what it needs): 9
-  // bytes per variable less.
+  // bytes per variable less; its touched list comes with its sparse form (build_sparse).
   if (sweep_) {
-    rank_ = {};
+    std::vector<std::uint32_t>().swap(rank_);
     return;
   }
   std::vector<std::uint32_t> count(levels + 2, 0);
@@ -77,6 +76,7 @@ LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>&
   }
   bucket_size_.assign(levels + 1, 0);
   bucket_nodes_.assign(net.nodes().size(), 0);
+  touched_.assign(vars, 0);
   nonempty_.assign(levels / 64 + 1, 0);
   pending_.assign(vars, 0);
   step_node_.resize(widest);
@@ -104,23 +104,25 @@ void LevelizedRun::build_sweep() {
   std::stable_sort(node_at_.begin(), node_at_.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   std::vector<std::uint32_t> rank_at(node_at_.size());
-  std::vector<std::uint32_t> pos(net_.var_count(), 0);
   for (std::uint32_t p = 0; p < node_at_.size(); ++p) {
-    pos[node_at_[p]] = p;
     rank_at[p] = rank_[node_at_[p]];
     if (p + 1 == node_at_.size() || rank_[node_at_[p + 1]] != rank_at[p])
       rank_end_.push_back(p + 1);
   }
+  sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
+  dense_.emplace(net_, prog_, node_at_, rank_at);
+}
+
+void LevelizedRun::build_sparse() {
+  sparse_built_ = true;
+  std::vector<std::uint32_t> pos(net_.var_count(), 0);
+  for (std::uint32_t p = 0; p < node_at_.size(); ++p) pos[node_at_[p]] = p;
   // In the Network's fanout order, so that its offsets index these lists too.
   const auto offsets = net_.fanout_offsets();
   fan_pos_.reserve(offsets.empty() ? 0 : offsets.back());
   for (std::uint32_t v = 0; v < net_.var_count(); ++v)
     for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
-  sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
-  dense_.emplace(net_, prog_, node_at_, rank_at);
-}
-
-void LevelizedRun::build_gates() {
+  touched_.assign(net_.var_count(), 0);
   gates_.resize(node_at_.size());
   for (std::size_t p = 0; p < node_at_.size(); ++p) {
     const std::uint32_t v = node_at_[p];
@@ -186,7 +188,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
     std::fill(r.changes.begin(), r.changes.end(), 0);
     counts_written_ = false;
   }
-  if (gates_.empty()) build_gates();
+  if (!sparse_built_) build_sparse();
   std::uint64_t* bits = sweep_bits_.data();
   const std::size_t words = sweep_bits_.size();
   if (changed == nullptr) {

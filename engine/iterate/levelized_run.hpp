@@ -85,29 +85,32 @@ class LevelizedRun {
   std::vector<Value> step_value_;
   std::vector<VarId> observed_, observed_changed_;  // for the StepObserver only
   std::vector<Value> scratch_;
-  std::vector<std::uint32_t> touched_;  // var_count() entries, the first touched_count_ in use
+  // var_count() entries (the sweep's from build_sparse on), the first touched_count_ in use.
+  std::vector<std::uint32_t> touched_;
   std::size_t touched_count_ = 0;
   // The sweep (empty when it does not apply): positions in rank order.
   bool sweep_ = false;
-  std::vector<std::uint32_t> node_at_;   // by position: the node's VarId index
-  std::vector<std::uint32_t> rank_end_;  // by rank, in order: the position after its last node
-  // The positions of each variable's readers, at the Network's fanout offsets.
-  std::vector<std::uint32_t> fan_pos_;
+  std::vector<std::uint32_t> node_at_;     // by position: the node's VarId index
+  std::vector<std::uint32_t> rank_end_;    // by rank, in order: the position after its last node
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
-  // By position, for the sparse sweep (built by the first one, so that a network swept densely
-  // does not pay its 24 bytes a node): the node, and for a binary Boolean gate of 1 to 4
-  // arguments its truth table over sum(arg_i << i), the arguments past its arity repeating the
-  // first. Evaluated without the program's switch and argument loop, whose branches the events'
-  // order makes unpredictable (run --passes 10, s, medians of 5: s9234 0.360 to 0.341, s13207
-  // 0.867 to 0.848, s15850 0.952 to 0.908). Any other node: kNoTable, by the program.
+  // For the sparse sweep, built by the first one (build_sparse), so that a network swept densely
+  // does not pay their 32 bytes a node and 4 a variable: the positions of each variable's
+  // readers, at the Network's fanout offsets; the touched list; and by position the node, and
+  // for a binary Boolean gate of 1 to 4 arguments its truth table over sum(arg_i << i), the
+  // arguments past its arity repeating the first. Evaluated without the program's switch and
+  // argument loop, whose branches the events' order makes unpredictable (run --passes 10, s,
+  // medians of 5: s9234 0.360 to 0.341, s13207 0.867 to 0.848, s15850 0.952 to 0.908). Any other
+  // node: kNoTable, by the program.
   static constexpr std::uint32_t kNoTable = ~std::uint32_t{0};
   struct Gate {
     std::uint32_t node = 0;
     std::uint32_t table = kNoTable;
     std::uint32_t arg[4] = {};
   };
+  std::vector<std::uint32_t> fan_pos_;
   std::vector<Gate> gates_;
-  void build_gates();
+  bool sparse_built_ = false;
+  void build_sparse();
   std::optional<DenseSweep> dense_;
   // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
   // 1 / kRecentWeight; a run of every equation starts it afresh.

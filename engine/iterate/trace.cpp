@@ -55,8 +55,8 @@ Trace Trace::levelized(const Network& net, const Structure& structure) {
 
 void Trace::release_levelized_schedule() {
   if (kind_ != TraceKind::levelized) return;
-  period_ = {};
-  ranks_ = {};
+  std::vector<std::vector<VarId>>().swap(period_);
+  std::vector<std::uint32_t>().swap(ranks_);
 }
 
 Trace Trace::steps(std::vector<std::vector<VarId>> period) {

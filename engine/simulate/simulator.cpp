@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "engine/compiled/eval_program.hpp"
+#include "engine/heap_trim.hpp"
 
 namespace mvl {
 
@@ -44,6 +45,7 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
   }
   changed_.resize(net.inputs().size() + net.registers().size());
   reset();
+  trim_heap_after_setup(net.var_count());
 }
 
 void Simulator::reset(bool zero_registers) {

@@ -139,6 +139,25 @@ TEST(Trace, RankedUsesTheRankSetsOfTheStructure) {
             "E022: the ranked trace needs the structure of the network (none was computed)");
 }
 
+// The levelized trace: the nodes as its first step, their ranks by VarId; released once an
+// Iterator holds them, its memory given back (capacity 0: clearing would keep it), the kind and
+// description kept.
+TEST(Trace, LevelizedReleasesItsSchedule) {
+  Network net = test::parse_or_fail(kFig1);
+  Structure s = Structure::compute(net);
+  Trace t = Trace::levelized(net, s);
+  ASSERT_EQ(t.period().size(), 1u);
+  EXPECT_EQ(t.period()[0].size(), net.nodes().size());
+  ASSERT_EQ(t.ranks().size(), net.var_count());
+  EXPECT_EQ(t.ranks()[id(net, "x2").index()], s.rank(id(net, "x2")));
+  EXPECT_EQ(t.ranks()[id(net, "x9").index()], 0u);
+  t.release_levelized_schedule();
+  EXPECT_EQ(t.period().capacity(), 0u);
+  EXPECT_EQ(t.ranks().capacity(), 0u);
+  EXPECT_EQ(t.kind(), TraceKind::levelized);
+  EXPECT_EQ(t.describe(net), "levelized");
+}
+
 TEST(Trace, RejectsNamesThatAreNoNodes) {
   Network net = test::parse_or_fail(kFig1);
   EXPECT_EQ(only_error(parse(net, "{x1,x2,x3,x4,x5,x6,x7,x8,nx6}{q}")),
