@@ -81,6 +81,8 @@ class Network {
   // fanout lists, var_count()+1 of them (fanout(v) is from the v-th to the next). For compiled
   // forms that index the Network's arrays instead of holding copies.
   std::span<const VarId> all_args() const { return arg_ids_; }
+  // Where each equation's arguments start in all_args(), var_count()+1 offsets.
+  std::span<const std::uint32_t> arg_offsets() const { return arg_begin_; }
   std::span<const std::uint32_t> fanout_offsets() const { return fanout_begin_; }
   std::size_t max_arity() const { return max_arity_; }
   // The node's block may refuse its arguments (Block::may_fail): check failure() after eval.

@@ -53,23 +53,20 @@ std::uint64_t hash_table(const std::vector<Value>& t) {
 
 }  // namespace
 
-EvalProgram::EvalProgram(const Network& net) : net_(&net), args_(net.all_args().data()) {
+EvalProgram::EvalProgram(const Network& net)
+    : net_(&net), args_(net.all_args().data()), arg_begin_(net.arg_offsets().data()) {
   const std::size_t vars = net.var_count();
-  instr_.resize(vars);
+  ops_.assign(vars, Op::call);
   std::uint64_t budget = kMaxTotalTableEntries;
   auto compile = [&](VarId v) {
-    Instr& in = instr_[v.index()];
     const auto a = net.args(v);
-    in.arg_begin = static_cast<std::uint32_t>(a.data() - args_);
-    in.arity = static_cast<std::uint32_t>(std::min<std::size_t>(a.size(), kMaxArity));
-    if (a.size() > kMaxArity) return;  // beyond the instruction's field: the call
-    if (net.may_fail(v)) return;       // failure() must see every evaluation: keep the call
+    if (net.may_fail(v)) return;  // failure() must see every evaluation: keep the call
     if (net.block(v).memory_words() != 0) return;  // a memory: clocked by the Simulator itself
     const Op op = compiled_op(net.block(v).bool_form());
     // A one-argument function needs its argument; buf and inv need exactly one.
     const bool unary = op == Op::b_buf || op == Op::b_inv || op == Op::q_buf || op == Op::q_inv;
     if (op != Op::call && !a.empty() && (!unary || a.size() == 1)) {
-      in.op = op;
+      ops_[v.index()] = op;
       return;
     }
     try_tabulate(v, budget);
@@ -81,7 +78,6 @@ EvalProgram::EvalProgram(const Network& net) : net_(&net), args_(net.all_args().
 
 bool EvalProgram::try_tabulate(VarId node, std::uint64_t& budget) {
   const Network& net = *net_;
-  Instr& in = instr_[node.index()];
   const auto a = net.args(node);
   std::uint64_t entries = 1;
   for (VarId x : a) {
@@ -111,8 +107,9 @@ bool EvalProgram::try_tabulate(VarId node, std::uint64_t& budget) {
       args[i] = 0;
     }
   }
-  in.aux = store_table(std::move(table));
-  in.op = Op::table;
+  if (table_at_.empty()) table_at_.assign(net.var_count(), 0);
+  table_at_[node.index()] = store_table(std::move(table));
+  ops_[node.index()] = Op::table;
   return true;
 }
 
@@ -160,7 +157,7 @@ std::optional<std::uint32_t> EvalProgram::ones_table(Op op, unsigned n) {
 std::size_t EvalProgram::count(Op op) const {
   std::size_t n = 0;
   for (VarId v : net_->nodes())
-    if (instr_[v.index()].op == op) ++n;
+    if (ops_[v.index()] == op) ++n;
   return n;
 }
 

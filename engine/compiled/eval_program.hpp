@@ -1,7 +1,7 @@
 #pragma once
-// The equations of a Network compiled for the hot loop of an iteration: per node one instruction
-// (an opcode, where its arguments start in the Network's argument array), evaluated by a switch
-// instead of a virtual call.
+// The equations of a Network compiled for the hot loop of an iteration: per node an opcode (and
+// for a table, where it is stored), its arguments read where the Network keeps them, evaluated by
+// a switch instead of a virtual call; 1 byte a variable (5 when some node is a table).
 //   - A block whose Block::bool_form() names a Boolean function is run by the engine's own code
 //     for that function over binary codes or Verilog four-state codes.
 //   - Any other block that cannot refuse its arguments and whose argument domains have a small
@@ -56,10 +56,10 @@ class EvalProgram {
   // max(1, net.max_arity()) entries (used by the virtual call only).
   // Inlined into the iteration's inner loop: the call would cost as much as most gates.
   [[gnu::always_inline]] Value eval(std::uint32_t node, const Value* state, Value* scratch) const {
-    const Instr& in = instr_[node];
-    const VarId* a = args_ + in.arg_begin;
-    const std::uint32_t n = in.arity;
-    switch (in.op) {
+    const Op op = ops_[node];
+    const VarId* a = args_ + arg_begin_[node];
+    const std::uint32_t n = arg_begin_[node + 1] - arg_begin_[node];
+    switch (op) {
       case Op::b_buf:
         return state[a[0].index()];
       case Op::b_inv:
@@ -68,19 +68,19 @@ class EvalProgram {
       case Op::b_nand: {
         Value acc = 1;
         for (std::uint32_t i = 0; i < n; ++i) acc &= state[a[i].index()];
-        return in.op == Op::b_and ? acc : acc ^ 1;
+        return op == Op::b_and ? acc : acc ^ 1;
       }
       case Op::b_or:
       case Op::b_nor: {
         Value acc = 0;
         for (std::uint32_t i = 0; i < n; ++i) acc |= state[a[i].index()];
-        return in.op == Op::b_or ? acc : acc ^ 1;
+        return op == Op::b_or ? acc : acc ^ 1;
       }
       case Op::b_xor:
       case Op::b_xnor: {
         Value acc = 0;
         for (std::uint32_t i = 0; i < n; ++i) acc ^= state[a[i].index()];
-        return in.op == Op::b_xor ? acc : acc ^ 1;
+        return op == Op::b_xor ? acc : acc ^ 1;
       }
       case Op::q_buf: {
         const Value x = state[a[0].index()];
@@ -100,7 +100,7 @@ class EvalProgram {
           unknown |= x >= 2;
         }
         const Value r = zero ? 0 : unknown ? 2 : 1;
-        return in.op == Op::q_and || r == 2 ? r : r ^ 1;
+        return op == Op::q_and || r == 2 ? r : r ^ 1;
       }
       case Op::q_or:
       case Op::q_nor: {
@@ -111,7 +111,7 @@ class EvalProgram {
           unknown |= x >= 2;
         }
         const Value r = one ? 1 : unknown ? 2 : 0;
-        return in.op == Op::q_or || r == 2 ? r : r ^ 1;
+        return op == Op::q_or || r == 2 ? r : r ^ 1;
       }
       case Op::q_xor:
       case Op::q_xnor: {
@@ -123,10 +123,10 @@ class EvalProgram {
           acc ^= x & 1;
         }
         if (unknown) return 2;
-        return in.op == Op::q_xor ? acc : acc ^ 1;
+        return op == Op::q_xor ? acc : acc ^ 1;
       }
       case Op::table: {
-        const Value* const t = tables_.data() + in.aux;  // the weights, then the entries
+        const Value* const t = tables_.data() + table_at_[node];  // the weights, then the entries
         std::uint64_t index = 0;
         for (std::uint32_t i = 0; i < n; ++i) index += state[a[i].index()] * t[i];
         return t[n + index];
@@ -138,7 +138,7 @@ class EvalProgram {
                       std::span<Value>(scratch, net_->max_arity() == 0 ? 1 : net_->max_arity()));
   }
 
-  Op op(std::uint32_t node) const { return instr_[node].op; }
+  Op op(std::uint32_t node) const { return ops_[node]; }
   // A binary Boolean gate of n arguments is symmetric: bit k of its table is its value when k of
   // the arguments are 1. nullopt for the other operations (and buf or inv with n != 1).
   static std::optional<std::uint32_t> ones_table(Op op, unsigned n);
@@ -147,19 +147,17 @@ class EvalProgram {
   std::size_t table_entries() const { return tables_.size(); }  // weights included
 
  private:
-  static constexpr std::uint32_t kMaxArity = (1u << 24) - 1;  // Instr::arity's field
-  struct Instr {
-    std::uint32_t arg_begin = 0;  // into args_, the Network's own array
-    std::uint32_t arity : 24 = 0;
-    Op op : 8 = Op::call;
-    std::uint32_t aux = 0;  // table: offset into tables_
-  };
   bool try_tabulate(VarId node, std::uint64_t& budget);
   std::uint32_t store_table(std::vector<Value>&& table);
 
   const Network* net_;
-  std::vector<Instr> instr_;  // by VarId index (inputs and registers: call, unused)
-  const VarId* args_;         // Network::all_args(): shared, not copied
+  // By VarId index (inputs: call, unused). A table node's table is at tables_[table_at_[node]]
+  // (table_at_ is empty while no node has one: a binary netlist's program is a byte a variable).
+  std::vector<Op> ops_;
+  std::vector<std::uint32_t> table_at_;
+  // The Network's arguments (all_args()) and their offsets (arg_offsets()): shared, not copied.
+  const VarId* args_;
+  const std::uint32_t* arg_begin_;
   // Per table: the mixed-radix weight of each argument, then the entries (one block, stored once
   // for every node with the same weights and entries).
   std::vector<Value> tables_;
