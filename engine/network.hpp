@@ -7,8 +7,8 @@
 // and fanouts are compressed arrays (CSR) indexed by VarId. Built once by NetworkBuilder,
 // immutable afterwards. A gate costs about 75 bytes, its net included: the names in one array
 // (name_table.hpp) with a flat index over them, a line and column per variable (the file per run
-// of variables), a block kind id, and one block object for all the nodes whose blocks would be
-// equal (Block::shareable).
+// of variables), a block id, and one block object for all the nodes whose blocks would be equal
+// (Block::shareable).
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -63,9 +63,11 @@ class Network {
   const Domain& domain(VarId v) const { return domain_at(domain_id(v)); }
 
   // Equations (nodes; for a register, its next-state equation) --------------------------------
-  const Block& block(VarId node) const { return *blocks_[node.index()]; }
+  const Block& block(VarId node) const { return *own_blocks_[block_ids_[node.index()]]; }
+  // The kind of the node's block ("" for an input).
   const std::string& block_kind(VarId node) const {
-    return block_kind_names_[block_kinds_[node.index()]];
+    const std::uint32_t b = block_ids_[node.index()];
+    return block_kind_names_[b == kNoBlock ? 0 : block_kinds_[b]];
   }
   std::span<const VarId> args(VarId node) const {
     return {arg_ids_.data() + arg_begin_[node.index()],
@@ -92,14 +94,14 @@ class Network {
                                      std::span<Value> scratch) const {
     auto a = args(node);
     for (std::size_t i = 0; i < a.size(); ++i) scratch[i] = state[a[i].index()];
-    return blocks_[node.index()]->failure(scratch.first(a.size()));
+    return block(node).failure(scratch.first(a.size()));
   }
 
   // f_node(state): gathers the arguments into scratch (size >= max_arity()) and calls the block.
   Value eval(VarId node, std::span<const Value> state, std::span<Value> scratch) const {
     auto a = args(node);
     for (std::size_t i = 0; i < a.size(); ++i) scratch[i] = state[a[i].index()];
-    return blocks_[node.index()]->eval(scratch.first(a.size()));
+    return block(node).eval(scratch.first(a.size()));
   }
 
   // A state with every variable at the first value of its domain (code 0), and every register at
@@ -134,9 +136,11 @@ class Network {
 
   std::vector<std::shared_ptr<const Domain>> domains_;
 
-  std::vector<const Block*> blocks_;                // by VarId; null for inputs
+  // By VarId, into own_blocks_ (4 bytes a variable, where a pointer and a kind id took 10).
+  static constexpr std::uint32_t kNoBlock = UINT32_MAX;  // an input's
+  std::vector<std::uint32_t> block_ids_;
   std::vector<std::unique_ptr<Block>> own_blocks_;  // each block once, shared ones too
-  std::vector<std::uint16_t> block_kinds_;          // by VarId, into block_kind_names_
+  std::vector<std::uint16_t> block_kinds_;          // by block, into block_kind_names_
   std::vector<std::string> block_kind_names_;       // [0] is "", the kind of inputs
   std::vector<std::uint32_t> arg_begin_;            // var_count()+1 entries
   std::vector<VarId> arg_ids_;

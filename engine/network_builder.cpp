@@ -30,21 +30,24 @@ namespace {
 // parameters, which find() writes into a key that add() then files the block under.
 class SharedBlocks {
  public:
-  const Block* find(const BlockKind* kind, const Domain* out,
-                    const std::vector<const Domain*>& args, const std::vector<BlockParam>* params) {
+  // The block's id in the network (Network::own_blocks_), nullopt for none.
+  std::optional<std::uint32_t> find(const BlockKind* kind, const Domain* out,
+                                    const std::vector<const Domain*>& args,
+                                    const std::vector<BlockParam>* params) {
     key_.assign(reinterpret_cast<const char*>(&kind), sizeof kind);
     key_.append(reinterpret_cast<const char*>(&out), sizeof out);
     key_.append(reinterpret_cast<const char*>(args.data()), args.size() * sizeof(const Domain*));
     if (params)
       for (const auto& p : *params) key_.append(p.text).push_back('\0');
     auto it = blocks_.find(key_);
-    return it == blocks_.end() ? nullptr : it->second;
+    if (it == blocks_.end()) return std::nullopt;
+    return it->second;
   }
   // The block of the last find(), which found none.
-  void add(const Block* block) { blocks_.emplace(key_, block); }
+  void add(std::uint32_t block) { blocks_.emplace(key_, block); }
 
  private:
-  std::unordered_map<std::string, const Block*> blocks_;
+  std::unordered_map<std::string, std::uint32_t> blocks_;
   std::string key_;
 };
 
@@ -418,10 +421,17 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
 
   net.domains_ = domains_;
   net.files_ = files_;
-  reserve_huge(net.blocks_, n);
-  net.blocks_.assign(n, nullptr);
-  reserve_huge(net.block_kinds_, n);
-  net.block_kinds_.assign(n, 0);
+  reserve_huge(net.block_ids_, n);
+  net.block_ids_.assign(n, Network::kNoBlock);
+  // A new block of the network for variable i, of kind k (as written): its id.
+  auto add_block = [&](std::size_t i, std::unique_ptr<Block> block, std::uint32_t k,
+                       const std::string& kind_name) {
+    const auto id = static_cast<std::uint32_t>(net.own_blocks_.size());
+    net.own_blocks_.push_back(std::move(block));
+    net.block_kinds_.push_back(net_kind_id(k, kind_name));
+    net.block_ids_[i] = id;
+    return id;
+  };
   // Sized at once: a vector that grows frees its old buffers, which glibc may keep resident.
   const auto count = [&](VarKind k) {
     return static_cast<std::size_t>(std::count(kinds_.begin(), kinds_.end(), k));
@@ -467,11 +477,7 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
       const BlockKind* kind = library_kind[eq.kind];
       const std::string& written = kind_names_[eq.kind];
       if (eq.kind == resolve) {
-        if (args_ok) {
-          net.own_blocks_.push_back(make_resolve_block(*out_domain));
-          net.blocks_[i] = net.own_blocks_.back().get();
-        }
-        net.block_kinds_[i] = net_kind_id(eq.kind, "resolve");
+        if (args_ok) add_block(i, make_resolve_block(*out_domain), eq.kind, "resolve");
       } else if (kind == nullptr) {
         diags.error(codes::kUnknownBlock, source_loc(eq.at),
                     fmt::format("unknown block '{}' in the equation of '{}'", written, name));
@@ -488,11 +494,11 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
         // 4. The factory checks domains and parameters, once per shared block.
         const PendingExtra* extra = eq.extra == kNoExtra ? nullptr : &extras_[eq.extra];
         const bool may_share = extra == nullptr || extra->rows.empty();
-        const Block* found =
+        const std::optional<std::uint32_t> found =
             may_share ? shared.find(kind, out_domain, arg_domains, extra ? &extra->params : nullptr)
-                      : nullptr;
+                      : std::nullopt;
         if (found) {
-          net.blocks_[i] = found;
+          net.block_ids_[i] = *found;
         } else {
           BlockSpec spec;
           spec.kind = written;
@@ -506,15 +512,14 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
           spec.loc = source_loc(eq.at);
           const std::size_t errors = diags.error_count();
           if (auto block = kind->make(spec, diags)) {
-            net.blocks_[i] = block.get();
-            if (may_share && block->shareable() && diags.error_count() == errors)
-              shared.add(block.get());
-            net.own_blocks_.push_back(std::move(block));
+            const bool share = may_share && block->shareable() && diags.error_count() == errors;
+            const std::uint32_t block_id = add_block(i, std::move(block), eq.kind, kind->name);
+            if (share) shared.add(block_id);
           }
         }
-        net.block_kinds_[i] = net_kind_id(eq.kind, kind->name);
         // Memory changes only at the tact boundary, so it belongs to a register (block.hpp).
-        if (net.blocks_[i] && net.blocks_[i]->memory_words() > 0 && var_kind != VarKind::state)
+        if (net.block_ids_[i] != Network::kNoBlock && net.block(id).memory_words() > 0 &&
+            var_kind != VarKind::state)
           diags.error(codes::kUnsupported, source_loc(eq.at),
                       fmt::format("'{}' keeps memory, so it is the next-state equation of a "
                                   "register: write 'register {} = {}...'",
@@ -553,7 +558,9 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   reserve_huge(net.may_fail_, n);
   net.may_fail_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i)
-    if (net.blocks_[i] && net.blocks_[i]->may_fail()) net.may_fail_[i] = 1;
+    if (net.block_ids_[i] != Network::kNoBlock &&
+        net.block(VarId(static_cast<std::uint32_t>(i))).may_fail())
+      net.may_fail_[i] = 1;
 
   // 5. Fanouts.
   lay_out_fanouts(net.nodes_, net.arg_begin_, net.arg_ids_, net.fanout_begin_, net.fanout_ids_);

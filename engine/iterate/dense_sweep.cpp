@@ -216,6 +216,9 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
             append(nodes[k], ranks[k], by_operation(op(k), n), 0, n);
       }
   }
+  // Grown by doubling: up to half of each array would be room never used.
+  records_.shrink_to_fit();
+  runs_.shrink_to_fit();
 }
 
 void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table,
