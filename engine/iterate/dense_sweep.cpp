@@ -256,6 +256,21 @@ std::uint64_t DenseSweep::by_program(const Run& run, Tact& t) const {
   return pending_nodes;
 }
 
+std::vector<std::uint32_t> DenseSweep::nodes() const {
+  std::vector<std::uint32_t> out;
+  out.reserve(records_.size());
+  for (const Run& run : runs_) {
+    // A table run's records carry the table in the node's top bits.
+    const bool table =
+        run.kernel != nullptr &&
+        std::find(std::begin(kSymmetric), std::end(kSymmetric), run.kernel) != std::end(kSymmetric);
+    const std::uint32_t step = run.kernel == nullptr ? 1 : run.arity + 1;
+    for (std::uint32_t k = run.begin; k < run.end; k += step)
+      out.push_back(table ? records_[k] & kNodeMask : records_[k]);
+  }
+  return out;
+}
+
 void DenseSweep::run(Tact& t) const {
   // In locals: the kernels are called through a pointer, so the compiler would otherwise store
   // and reload t's fields around every run.

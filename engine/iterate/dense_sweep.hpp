@@ -42,6 +42,9 @@ class DenseSweep {
   };
   void run(Tact& t) const;
   std::size_t runs() const { return runs_.size(); }
+  // The nodes (VarId indices) in the order of the records: by rank as given, each rank's nodes in
+  // the order of its runs.
+  std::vector<std::uint32_t> nodes() const;
 
   // A fixed loop over a run's records: (arity + 1) VarId indices each, the node then its
   // arguments. Returns how many nodes were pending. Chosen at construction. from_solution: the

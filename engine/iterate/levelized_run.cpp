@@ -96,36 +96,39 @@ void LevelizedRun::build_sweep() {
   }
   sweep_ = true;
   const auto nodes = net_.nodes();
-  node_at_.assign(nodes.size(), 0);
-  for (std::size_t k = 0; k < nodes.size(); ++k) node_at_[k] = nodes[k].index();
+  std::vector<std::uint32_t> node_at(nodes.size(), 0);
+  for (std::size_t k = 0; k < nodes.size(); ++k) node_at[k] = nodes[k].index();
   auto key = [&](std::uint32_t v) {
     return std::tuple(rank_[v], net_.args(VarId(v)).size(), prog_.op(v));
   };
-  std::stable_sort(node_at_.begin(), node_at_.end(),
+  std::stable_sort(node_at.begin(), node_at.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
-  std::vector<std::uint32_t> rank_at(node_at_.size());
-  for (std::uint32_t p = 0; p < node_at_.size(); ++p) {
-    rank_at[p] = rank_[node_at_[p]];
-    if (p + 1 == node_at_.size() || rank_[node_at_[p + 1]] != rank_at[p])
-      rank_end_.push_back(p + 1);
+  std::vector<std::uint32_t> rank_at(node_at.size());
+  for (std::uint32_t p = 0; p < node_at.size(); ++p) {
+    rank_at[p] = rank_[node_at[p]];
+    if (p + 1 == node_at.size() || rank_[node_at[p + 1]] != rank_at[p]) rank_end_.push_back(p + 1);
   }
-  sweep_bits_.assign(node_at_.size() / 64 + 1, 0);
-  dense_.emplace(net_, prog_, node_at_, rank_at);
+  sweep_nodes_ = node_at.size();
+  sweep_bits_.assign(sweep_nodes_ / 64 + 1, 0);
+  dense_.emplace(net_, prog_, node_at, rank_at);
 }
 
 void LevelizedRun::build_sparse() {
   sparse_built_ = true;
+  // The positions are the dense form's order, which keeps each rank's nodes together as the
+  // sweep needs (rank_end_); so no order by position is kept for this sweep alone.
+  const std::vector<std::uint32_t> node_at = dense_->nodes();
   std::vector<std::uint32_t> pos(net_.var_count(), 0);
-  for (std::uint32_t p = 0; p < node_at_.size(); ++p) pos[node_at_[p]] = p;
+  for (std::uint32_t p = 0; p < node_at.size(); ++p) pos[node_at[p]] = p;
   // In the Network's fanout order, so that its offsets index these lists too.
   const auto offsets = net_.fanout_offsets();
   fan_pos_.reserve(offsets.empty() ? 0 : offsets.back());
   for (std::uint32_t v = 0; v < net_.var_count(); ++v)
     for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
   touched_.assign(net_.var_count(), 0);
-  gates_.resize(node_at_.size());
-  for (std::size_t p = 0; p < node_at_.size(); ++p) {
-    const std::uint32_t v = node_at_[p];
+  gates_.resize(node_at.size());
+  for (std::size_t p = 0; p < node_at.size(); ++p) {
+    const std::uint32_t v = node_at[p];
     const auto args = net_.args(VarId(v));
     Gate& g = gates_[p];
     g.node = v;
@@ -147,7 +150,7 @@ void LevelizedRun::build_sparse() {
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (options_.sweep != SweepForm::adaptive || changed == nullptr)
     return options_.sweep != SweepForm::sparse;
-  return recent_evaluations_ * 10 >= kRecentWeight * node_at_.size();
+  return recent_evaluations_ * 10 >= kRecentWeight * sweep_nodes_;
 }
 
 // A changed node (possible through Iterator::run) would have its flag overwritten before its
@@ -183,7 +186,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   if (sweep_densely(changed) && dense_sweep(r, changed)) return;
   if (counts_written_) {
     // Every count: the others are zero anyway, and one fill costs less than a store per node
-    // through node_at_ (run --passes 10, s, medians of 5: s15850 0.930 to 0.917, s13207 0.869 to
+    // by position (run --passes 10, s, medians of 5: s15850 0.930 to 0.917, s13207 0.869 to
     // 0.854).
     std::fill(r.changes.begin(), r.changes.end(), 0);
     counts_written_ = false;
@@ -192,7 +195,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   std::uint64_t* bits = sweep_bits_.data();
   const std::size_t words = sweep_bits_.size();
   if (changed == nullptr) {
-    for (std::size_t p = 0; p < node_at_.size(); ++p) bits[p >> 6] |= std::uint64_t{1} << (p & 63);
+    for (std::size_t p = 0; p < sweep_nodes_; ++p) bits[p >> 6] |= std::uint64_t{1} << (p & 63);
   } else {
     const auto offsets = net_.fanout_offsets();
     for (VarId v : *changed)

@@ -88,9 +88,10 @@ class LevelizedRun {
   // var_count() entries (the sweep's from build_sparse on), the first touched_count_ in use.
   std::vector<std::uint32_t> touched_;
   std::size_t touched_count_ = 0;
-  // The sweep (empty when it does not apply): positions in rank order.
+  // The sweep, when it applies: its nodes, numbered by position in rank order (the dense form's
+  // order, DenseSweep::nodes()).
   bool sweep_ = false;
-  std::vector<std::uint32_t> node_at_;     // by position: the node's VarId index
+  std::size_t sweep_nodes_ = 0;
   std::vector<std::uint32_t> rank_end_;    // by rank, in order: the position after its last node
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   // For the sparse sweep, built by the first one (build_sparse), so that a network swept densely

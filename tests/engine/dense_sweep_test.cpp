@@ -211,6 +211,28 @@ TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
   }
 }
 
+// nodes() lists the nodes as the records hold them, which the sparse sweep takes as its positions:
+// each once, the ranks kept in order, a rank's short groups in the order of their host runs (one
+// and two arguments in the run of three, before the three-argument gates), not as given.
+TEST(DenseSweep, NodesAreInTheOrderOfTheRecords) {
+  Network net = test::parse_or_fail(
+      "INPUT(a)\nINPUT(b)\nINPUT(c)\nINPUT(d)\nOUTPUT(z)\n"
+      "i = NOT(a)\nf = BUFF(d)\nx2 = XOR(a, b)\nn2 = NAND(b, c)\n"
+      "x3 = XOR(a, b, c)\no3 = NOR(a, c, d)\na4 = AND(a, b, c, d)\ne4 = XNOR(a, b, c, d)\n"
+      "z = AND(i, x3)\n",
+      "bench");
+  const EvalProgram prog(net);
+  auto ids = [&](std::initializer_list<const char*> names) {
+    std::vector<std::uint32_t> out;
+    for (const char* name : names) out.push_back(net.find(name)->index());
+    return out;
+  };
+  const std::vector<std::uint32_t> ranks{1, 1, 1, 1, 1, 1, 1, 1, 2};
+  const DenseSweep sweep(net, prog, ids({"x3", "o3", "a4", "e4", "i", "f", "x2", "n2", "z"}),
+                         ranks);
+  EXPECT_EQ(sweep.nodes(), ids({"i", "f", "x2", "n2", "x3", "o3", "a4", "e4", "z"}));
+}
+
 // The repeats have a budget: sixteen one-argument gates (two groups) would need 32 repeats in the
 // three-argument run, so they keep a run of their own.
 TEST(DenseSweep, ManyShortGroupsKeepTheirArity) {
