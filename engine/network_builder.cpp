@@ -220,8 +220,9 @@ void NetworkBuilder::push_arg(VarId id) {
   arg_begin_.back() = static_cast<std::uint32_t>(arg_ids_.size());
 }
 
-void NetworkBuilder::add_var(std::string name, DomainId domain, VarKind kind, EquationSpec equation,
-                             std::optional<BlockParam> init, const SourceLoc& loc) {
+void NetworkBuilder::add_var(std::string_view name, DomainId domain, VarKind kind,
+                             EquationSpec equation, std::optional<BlockParam> init,
+                             const SourceLoc& loc) {
   push_var(name, domain, kind, where(loc));
   PendingEquation eq;
   if (kind != VarKind::input) {
@@ -237,18 +238,18 @@ void NetworkBuilder::add_var(std::string name, DomainId domain, VarKind kind, Eq
   equations_.push_back(eq);
 }
 
-void NetworkBuilder::add_input(std::string name, DomainId domain, SourceLoc loc) {
-  add_var(std::move(name), domain, VarKind::input, {}, {}, loc);
+void NetworkBuilder::add_input(std::string_view name, DomainId domain, const SourceLoc& loc) {
+  add_var(name, domain, VarKind::input, {}, {}, loc);
 }
 
-void NetworkBuilder::add_node(std::string name, DomainId domain, EquationSpec equation,
-                              SourceLoc loc) {
-  add_var(std::move(name), domain, VarKind::node, std::move(equation), {}, loc);
+void NetworkBuilder::add_node(std::string_view name, DomainId domain, EquationSpec equation,
+                              const SourceLoc& loc) {
+  add_var(name, domain, VarKind::node, std::move(equation), {}, loc);
 }
 
-void NetworkBuilder::add_register(std::string name, DomainId domain, EquationSpec next,
-                                  std::optional<BlockParam> init, SourceLoc loc) {
-  add_var(std::move(name), domain, VarKind::state, std::move(next), std::move(init), loc);
+void NetworkBuilder::add_register(std::string_view name, DomainId domain, EquationSpec next,
+                                  std::optional<BlockParam> init, const SourceLoc& loc) {
+  add_var(name, domain, VarKind::state, std::move(next), std::move(init), loc);
 }
 
 void NetworkBuilder::add_gate(std::string_view name, DomainId domain, std::string_view kind,
@@ -267,7 +268,7 @@ void NetworkBuilder::add_gate(std::string_view name, DomainId domain, std::strin
   equations_.push_back(eq);
 }
 
-void NetworkBuilder::add_output(std::string name, SourceLoc loc) {
+void NetworkBuilder::add_output(std::string name, const SourceLoc& loc) {
   outputs_.push_back(PendingOutput{std::move(name), where(loc)});
 }
 

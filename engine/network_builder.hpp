@@ -54,17 +54,18 @@ class NetworkBuilder {
   std::optional<DomainId> find_domain(std::string_view name);
   const Domain& domain_at(DomainId d) const { return *domains_[d.index()]; }
 
-  void add_input(std::string name, DomainId domain, SourceLoc loc);
+  void add_input(std::string_view name, DomainId domain, const SourceLoc& loc);
   // A node defined more than once has several drivers: its domain must have a resolution (else
   // E003); each definition becomes a driver variable NAME#1, NAME#2, ... and NAME their
   // resolution (spec algorithm step 5).
-  void add_node(std::string name, DomainId domain, EquationSpec equation, SourceLoc loc);
+  void add_node(std::string_view name, DomainId domain, EquationSpec equation,
+                const SourceLoc& loc);
   // A register: holds its value through a tact, takes `next`'s value at the tact boundary. Its
   // initial value is `init` (a value name of the domain, E010 otherwise), or when none is given
   // the domain's unknown value (X) where it has one, else its first value.
-  void add_register(std::string name, DomainId domain, EquationSpec next,
-                    std::optional<BlockParam> init, SourceLoc loc);
-  void add_output(std::string name, SourceLoc loc);
+  void add_register(std::string_view name, DomainId domain, EquationSpec next,
+                    std::optional<BlockParam> init, const SourceLoc& loc);
+  void add_output(std::string name, const SourceLoc& loc);
 
   // The fast path of a reader of many plain gates (.bench): add_node (or, with `init`,
   // add_register) of the equation kind(args), without an EquationSpec; every position is in
@@ -118,7 +119,7 @@ class NetworkBuilder {
     std::uint32_t extra = kNoExtra;  // into extras_
   };
   std::optional<DomainId> find_declared_domain(std::string_view name) const;
-  void add_var(std::string name, DomainId domain, VarKind kind, EquationSpec equation,
+  void add_var(std::string_view name, DomainId domain, VarKind kind, EquationSpec equation,
                std::optional<BlockParam> init, const SourceLoc& loc);
   // Appends a variable's name (indexed with the next variable or by build()), kind, domain and
   // location (the per-variable arrays the network takes over), with no arguments yet.
