@@ -176,16 +176,18 @@ TEST(DenseSweep, ShortGroupsShareATableRun) {
   }
 }
 
+// Gates of one to four arguments in one rank (two of each arity), and a reader of two of them.
+constexpr const char* kShortGroups =
+    "INPUT(a)\nINPUT(b)\nINPUT(c)\nINPUT(d)\nOUTPUT(z)\n"
+    "i = NOT(a)\nf = BUFF(d)\nx2 = XOR(a, b)\nn2 = NAND(b, c)\n"
+    "x3 = XOR(a, b, c)\no3 = NOR(a, c, d)\na4 = AND(a, b, c, d)\ne4 = XNOR(a, b, c, d)\n"
+    "z = AND(i, x3)\n";
+
 // Short groups of one and two arguments join a rank's table run of three (or, without one, four)
 // arguments, their first argument repeated; three-argument groups keep their own run beside a
 // four-argument one. Every node against its truth table, for every input.
 TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
-  Network net = test::parse_or_fail(
-      "INPUT(a)\nINPUT(b)\nINPUT(c)\nINPUT(d)\nOUTPUT(z)\n"
-      "i = NOT(a)\nf = BUFF(d)\nx2 = XOR(a, b)\nn2 = NAND(b, c)\n"
-      "x3 = XOR(a, b, c)\no3 = NOR(a, c, d)\na4 = AND(a, b, c, d)\ne4 = XNOR(a, b, c, d)\n"
-      "z = AND(i, x3)\n",
-      "bench");
+  Network net = test::parse_or_fail(kShortGroups, "bench");
   const EvalProgram prog(net);
   std::vector<std::uint32_t> nodes;
   for (const char* name : {"i", "f", "x2", "n2", "x3", "o3", "a4", "e4", "z"})
@@ -215,12 +217,7 @@ TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
 // each once, the ranks kept in order, a rank's short groups in the order of their host runs (one
 // and two arguments in the run of three, before the three-argument gates), not as given.
 TEST(DenseSweep, NodesAreInTheOrderOfTheRecords) {
-  Network net = test::parse_or_fail(
-      "INPUT(a)\nINPUT(b)\nINPUT(c)\nINPUT(d)\nOUTPUT(z)\n"
-      "i = NOT(a)\nf = BUFF(d)\nx2 = XOR(a, b)\nn2 = NAND(b, c)\n"
-      "x3 = XOR(a, b, c)\no3 = NOR(a, c, d)\na4 = AND(a, b, c, d)\ne4 = XNOR(a, b, c, d)\n"
-      "z = AND(i, x3)\n",
-      "bench");
+  Network net = test::parse_or_fail(kShortGroups, "bench");
   const EvalProgram prog(net);
   auto ids = [&](std::initializer_list<const char*> names) {
     std::vector<std::uint32_t> out;
