@@ -24,6 +24,7 @@
 #include <bit>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 namespace mvl {
 
@@ -127,6 +128,8 @@ void LevelizedRun::build_sparse() {
     for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
   touched_.assign(net_.var_count(), 0);
   gates_.resize(node_at.size());
+  // By variable: for a follower, 2 | its flip (its value with the argument at 0); 0 otherwise.
+  std::vector<std::uint8_t> follows(net_.var_count(), 0);
   for (std::size_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
     const auto args = net_.args(VarId(v));
@@ -136,21 +139,66 @@ void LevelizedRun::build_sparse() {
     if (!table) continue;
     g.table = *table;
     for (std::size_t i = 0; i < 4; ++i) g.arg[i] = args[i < args.size() ? i : 0].index();
+    // One argument: the table's bits 0 and 15 are the values at 0 and at 1.
+    if (args.size() == 1 && (*table & 1) != ((*table >> 15) & 1))
+      follows[v] = static_cast<std::uint8_t>(2 | (*table & 1));
   }
+  std::vector<std::uint32_t> rank_index(node_at.size(), 0);
+  for (std::uint32_t p = 0, k = 0; p < node_at.size(); ++p) {
+    while (rank_end_[k] <= p) ++k;
+    rank_index[p] = k;
+  }
+  step_bits_.assign(rank_end_.size() / 64 + 1, 0);
+  follow_begin_.reserve(net_.var_count() + 1);
+  reach_begin_.reserve(net_.var_count() + 1);
+  // The scan evaluates the nodes that are not followers, and the followers of inputs and
+  // registers; each of them lists its followers' whole trees (flips composed down each chain), so
+  // that every follower of a node is in one list.
+  std::vector<std::uint32_t> reach;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (follower, composed flip)
+  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
+    follow_begin_.push_back(static_cast<std::uint32_t>(followers_.size()));
+    reach_begin_.push_back(static_cast<std::uint32_t>(reach_pos_.size()));
+    const bool scanned =
+        net_.is_node(VarId(v)) && (follows[v] == 0 || !net_.is_node(net_.args(VarId(v))[0]));
+    if (!scanned) continue;
+    reach.clear();
+    stack.assign(1, {v, 0});
+    while (!stack.empty()) {
+      const auto [x, flip] = stack.back();
+      stack.pop_back();
+      for (VarId f : net_.fanout(VarId(x))) {
+        const std::uint32_t q = pos[f.index()];
+        if (follows[f.index()] == 0) {
+          reach.push_back(q);
+          continue;
+        }
+        const std::uint32_t composed = flip ^ (follows[f.index()] & 1u);
+        followers_.push_back({f.index(), rank_index[q] << 1 | composed});
+        stack.emplace_back(f.index(), composed);
+      }
+    }
+    std::sort(reach.begin(), reach.end());
+    reach.erase(std::unique(reach.begin(), reach.end()), reach.end());
+    reach_pos_.insert(reach_pos_.end(), reach.begin(), reach.end());
+  }
+  follow_begin_.push_back(static_cast<std::uint32_t>(followers_.size()));
+  reach_begin_.push_back(static_cast<std::uint32_t>(reach_pos_.size()));
 }
 
-// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), so dense pays
-// once about a tenth of the nodes are pending. The activity of a circuit varies from tact to tact
-// (s13207: 373 to 1524 of 7951 nodes), and a switch from dense to sparse clears every count, so the
-// choice follows a moving average of the sweeps' evaluations rather than the last one. Measured
-// (run --passes 10, s, sparse / dense / the last sweep's fifth / the average's tenth): s9234
-// 0.36 / 0.56 / 0.36 / 0.37, s13207 0.87 / 0.79 / 0.88 / 0.85, s15850 0.92 / 0.93 / 0.91 / 0.94,
-// s38417 3.35 / 2.08 / 2.89 / 2.06, s38584 5.42 / 2.13 / 2.83 / 2.09. The first run evaluates
-// everything anyway.
+// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict) and a follower
+// that a sparse event reaches about 2, so dense pays once about a seventh of the nodes are
+// pending. The activity of a circuit varies from tact to tact (s13207: 373 to 1524 of 7951
+// nodes), and a switch from dense to sparse clears every count, so the choice follows a moving
+// average of the sweeps' evaluations rather than the last one. Measured with the followers
+// (run --passes 10, us per tact, the least of 5 runs; sparse / dense of the average's third,
+// fifth, seventh, tenth): s5378 5.25 / 5.21, 2.67, 2.67, 2.60; s13207 5.65 / 5.64, 5.67, 5.69,
+// 5.93; s15850 5.32 / 5.33, 5.33, 5.33, 6.54; s38417 24.4 / 24.1, 21.9, 19.7, 19.5; s38584 46.6
+// / 37.5, 21.0, 20.6, 20.9. The first run evaluates everything anyway.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (options_.sweep != SweepForm::adaptive || changed == nullptr)
     return options_.sweep != SweepForm::sparse;
-  return recent_evaluations_ * 10 >= kRecentWeight * sweep_nodes_;
+  return recent_evaluations_ * 7 >= kRecentWeight * sweep_nodes_;
 }
 
 // A changed node (possible through Iterator::run) would have its flag overwritten before its
@@ -184,6 +232,7 @@ bool LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>*
 
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
   if (sweep_densely(changed) && dense_sweep(r, changed)) return;
+  const std::uint64_t evaluations_before = r.evaluations;
   if (counts_written_) {
     // Every count: the others are zero anyway, and one fill costs less than a store per node
     // by position (run --passes 10, s, medians of 5: s15850 0.930 to 0.917, s13207 0.869 to
@@ -192,18 +241,32 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
     counts_written_ = false;
   }
   if (!sparse_built_) build_sparse();
-  std::uint64_t* bits = sweep_bits_.data();
-  const std::size_t words = sweep_bits_.size();
+  std::uint64_t* const bits = sweep_bits_.data();
+  bool follow = changed != nullptr;
   if (changed == nullptr) {
     for (std::size_t p = 0; p < sweep_nodes_; ++p) bits[p >> 6] |= std::uint64_t{1} << (p & 63);
   } else {
     const auto offsets = net_.fanout_offsets();
-    for (VarId v : *changed)
+    for (VarId v : *changed) {
+      // A changed node (Iterator::run) need not be where its followers put it: no shortcut.
+      follow &= !net_.is_node(v);
       for (std::uint32_t k = offsets[v.index()]; k < offsets[v.index() + 1]; ++k)
         bits[fan_pos_[k] >> 6] |= std::uint64_t{1} << (fan_pos_[k] & 63);
+    }
   }
+  if (follow)
+    scan<true>(r);
+  else
+    scan<false>(r);
+  note_evaluations(r.evaluations - evaluations_before, changed == nullptr);
+}
+
+template <bool kFollow>
+void LevelizedRun::scan(IterationResult& r) {
   // Everything the loop reads is hoisted into locals: the stores into the state would otherwise
   // make the compiler reload each vector's data pointer per event.
+  std::uint64_t* const bits = sweep_bits_.data();
+  const std::size_t words = sweep_bits_.size();
   Value* const state = r.state.data();
   Value* const scratch = scratch_.data();
   std::uint32_t* const changes = r.changes.data();
@@ -211,11 +274,16 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   const std::uint32_t* const rank_end = rank_end_.data();
   const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
   const std::uint32_t* const fan_pos = fan_pos_.data();
+  const std::uint32_t* const follow_begin = follow_begin_.data();
+  const Follower* const followers = followers_.data();
+  const std::uint32_t* const reach_begin = reach_begin_.data();
+  const std::uint32_t* const reach_pos = reach_pos_.data();
+  std::uint64_t* const step_bits = step_bits_.data();
   std::size_t touched = touched_count_;
   std::uint32_t* const touched_at = touched_.data();
-  std::uint64_t evaluations = 0, steps = 0;
-  std::uint32_t rank = 0;         // into rank_end_: the rank of the last step
-  std::uint32_t end_of_rank = 0;  // its rank_end_, 0 before the first step
+  std::uint64_t evaluations = 0;
+  std::uint32_t rank = 0;         // into rank_end_: the rank of the last evaluation by the scan
+  std::uint32_t end_of_rank = 0;  // its rank_end_, 0 before the first
   // Readers sit at higher positions than what they read, so one upward scan settles the tact.
   for (std::size_t w = 0; w < words; ++w) {
     std::uint64_t word = bits[w];
@@ -227,10 +295,10 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
       const Gate& g = gates[p];
       const std::uint32_t v = g.node;
       ++evaluations;
-      if (p >= end_of_rank) {  // the first evaluation of a higher rank: a step
-        ++steps;
+      if (p >= end_of_rank) {  // the first evaluation of a higher rank
         while (rank_end[rank] <= p) ++rank;
         end_of_rank = rank_end[rank];
+        step_bits[rank >> 6] |= std::uint64_t{1} << (rank & 63);
       }
       Value x;
       if (g.table != kNoTable) [[likely]] {
@@ -245,16 +313,41 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
       // A node changes at most once in a sweep, and every count starts at zero.
       changes[v] = 1;
       touched_at[touched++] = v;
-      const std::uint32_t* f = fan_pos + fan_begin[v];
-      const std::uint32_t* const end = fan_pos + fan_begin[v + 1];
-      for (; f != end; ++f) bits[*f >> 6] |= std::uint64_t{1} << (*f & 63);
+      if constexpr (kFollow) {
+        // Each follower is evaluated here, once: its argument changed only now.
+        const Follower* e = followers + follow_begin[v];
+        const Follower* const e_end = followers + follow_begin[v + 1];
+        evaluations += static_cast<std::uint64_t>(e_end - e);
+        for (; e != e_end; ++e) {
+          const std::uint32_t d = e->node;
+          const Value y = x ^ (e->rank_flip & 1);
+          const auto c = static_cast<std::uint32_t>(y ^ state[d]);
+          state[d] = y;
+          changes[d] = c;
+          touched_at[touched] = d;
+          touched += c;
+          const std::uint32_t k = e->rank_flip >> 1;
+          step_bits[k >> 6] |= std::uint64_t{1} << (k & 63);
+        }
+        const std::uint32_t* f = reach_pos + reach_begin[v];
+        const std::uint32_t* const end = reach_pos + reach_begin[v + 1];
+        for (; f != end; ++f) bits[*f >> 6] |= std::uint64_t{1} << (*f & 63);
+      } else {
+        const std::uint32_t* f = fan_pos + fan_begin[v];
+        const std::uint32_t* const end = fan_pos + fan_begin[v + 1];
+        for (; f != end; ++f) bits[*f >> 6] |= std::uint64_t{1} << (*f & 63);
+      }
       // Readers in this word join the scan at once; later words are read when reached.
       word |= bits[w];
       bits[w] = 0;
     }
   }
   touched_count_ = touched;
-  note_evaluations(evaluations, changed == nullptr);
+  std::uint64_t steps = 0;
+  for (std::size_t k = 0; k < step_bits_.size(); ++k) {
+    steps += static_cast<std::uint64_t>(std::popcount(step_bits[k]));
+    step_bits[k] = 0;
+  }
   r.evaluations += evaluations;
   r.steps += steps;
 }

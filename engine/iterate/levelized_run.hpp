@@ -12,10 +12,11 @@
 // the nodes in rank order, each evaluated at most once; then the nodes are numbered by rank
 // (positions) and the pending set is a bitmap over positions, scanned upwards, instead of buckets.
 // It computes what the buckets would, step for step (a step is a rank), with a fraction of the
-// bookkeeping per event: a binary Boolean gate is read from its truth table (Gate), any other
-// node evaluated by the program. Within a rank the nodes are grouped by arity and operation, the
-// runs of the dense form (dense_sweep.hpp), which computes the same sweep without branches once a
-// tenth of the nodes are pending (on a moving average, sweep_densely()).
+// bookkeeping per event: a binary Boolean gate is read from its truth table (Gate), a buffer or
+// inverter reached by a change takes its value with it (Follower), any other node is evaluated by
+// the program. Within a rank the nodes are grouped by arity and operation, the runs of the dense
+// form (dense_sweep.hpp), which computes the same sweep without branches once a seventh of the
+// nodes are pending (on a moving average, sweep_densely()).
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -95,7 +96,8 @@ class LevelizedRun {
   std::vector<std::uint32_t> rank_end_;    // by rank, in order: the position after its last node
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   // For the sparse sweep, built by the first one (build_sparse), so that a network swept densely
-  // does not pay their 32 bytes a node and 4 a variable: the positions of each variable's
+  // does not pay their 32 bytes a node and 4 a variable (and the followers' lists below, 8 bytes
+  // a variable, a follower and at most 4 a reader more): the positions of each variable's
   // readers, at the Network's fanout offsets; the touched list; and by position the node, and
   // for a binary Boolean gate of 1 to 4 arguments its truth table over sum(arg_i << i), the
   // arguments past its arity repeating the first. Evaluated without the program's switch and
@@ -110,8 +112,31 @@ class LevelizedRun {
   };
   std::vector<std::uint32_t> fan_pos_;
   std::vector<Gate> gates_;
+  // Followers: the one-argument binary gates (buf, inv). From a solution, a follower changes
+  // exactly when its argument does, to the argument's new value (xor its flip); so when a
+  // variable changes in a sweep that starts from a solution, its followers take their values at
+  // once, without a pass through the pending bits, the scan and the truth table (three fifths of
+  // the gates of s9234, s13207, s15850 are followers, mostly of other followers). By variable, at
+  // offsets of their own, for those such a sweep evaluates (the nodes that are not followers, and
+  // the followers of inputs and registers): the followers reached through chains of followers
+  // (node, rank index << 1 | the flips composed), and the positions its change makes pending,
+  // the readers of it and of those followers that are not followers. Each follower of a node is in
+  // one list.
+  struct Follower {
+    std::uint32_t node = 0;
+    std::uint32_t rank_flip = 0;
+  };
+  std::vector<std::uint32_t> follow_begin_, reach_begin_;
+  std::vector<Follower> followers_;
+  std::vector<std::uint32_t> reach_pos_;
+  // Bit k: the sweep evaluated a node of rank index k (a step), for followers and gates alike.
+  std::vector<std::uint64_t> step_bits_;
   bool sparse_built_ = false;
   void build_sparse();
+  // The scan of the sparse sweep, the pending bits set; kFollow: the start solved the system (a
+  // run of changed inputs and registers), so a change reaches its followers at once.
+  template <bool kFollow>
+  void scan(IterationResult& r);
   std::optional<DenseSweep> dense_;
   // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
   // 1 / kRecentWeight; a run of every equation starts it afresh.

@@ -2,12 +2,14 @@
 // and against the buckets (the sweep turned off by an observer): every tact of random acyclic
 // .bench circuits with flip-flops, gates of arity 1 to 6 (each fixed loop, the table loops, the
 // run-time arity loop and the generic path), with tacts that change every input and tacts that
-// change one, so that the adaptive form switches both ways.
+// change one, so that the adaptive form switches both ways; and circuits of mostly NOT and BUFF
+// chains, for the sparse sweep's followers (levelized_run.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/compiled/eval_program.hpp"
@@ -27,8 +29,12 @@ using test::levelized;
 // Inputs i0.., gates g0.. each reading earlier gates, inputs or flip-flop outputs q0.. (so the
 // combinational part is acyclic); a flip-flop latches every seventh gate. Deep circuits read mostly
 // recent signals, so that their ranks hold several short runs; wide ones read any signal and are
-// mostly two-input ands, so that a rank also holds groups long enough for their own loops.
-std::string random_bench(std::mt19937_64& rng, int inputs, int gates, bool wide) {
+// mostly two-input ands, so that a rank also holds groups long enough for their own loops; chained
+// ones are deep and two thirds NOT or BUFF, so that chains of them hang off gates, inputs and
+// flip-flops, and branch.
+enum class Shape { deep, wide, chained };
+std::string random_bench(std::mt19937_64& rng, int inputs, int gates, Shape shape) {
+  const bool wide = shape == Shape::wide;
   static constexpr const char* kKinds[] = {"AND", "NAND", "OR", "NOR", "XOR", "XNOR"};
   std::string text;
   std::vector<std::string> signals;
@@ -40,7 +46,8 @@ std::string random_bench(std::mt19937_64& rng, int inputs, int gates, bool wide)
   for (int d = 0; d < dffs; ++d) signals.push_back("q" + std::to_string(d));
   for (int g = 0; g < gates; ++g) {
     const bool common = wide && rng() % 3 != 0;
-    const int arity = common ? 2 : static_cast<int>(rng() % 6) + 1;
+    const bool follower = shape == Shape::chained && rng() % 3 != 0;
+    const int arity = common ? 2 : follower ? 1 : static_cast<int>(rng() % 6) + 1;
     std::string kind = common       ? "AND"
                        : arity == 1 ? (rng() % 2 ? "NOT" : "BUFF")
                                     : kKinds[rng() % 6];
@@ -127,10 +134,12 @@ TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
   std::mt19937_64 rng(20261212);
   for (int trial = 0; trial < 40; ++trial) {
     const int inputs = 2 + static_cast<int>(rng() % 10);
-    const bool wide = trial % 4 == 3;
-    const int gates =
-        wide ? 300 + static_cast<int>(rng() % 300) : 20 + static_cast<int>(rng() % 200);
-    expect_forms_agree(random_bench(rng, inputs, gates, wide), inputs, rng, trial);
+    const Shape shape = trial % 4 == 3   ? Shape::wide
+                        : trial % 4 == 1 ? Shape::chained
+                                         : Shape::deep;
+    const int gates = shape == Shape::wide ? 300 + static_cast<int>(rng() % 300)
+                                           : 20 + static_cast<int>(rng() % 200);
+    expect_forms_agree(random_bench(rng, inputs, gates, shape), inputs, rng, trial);
     if (HasFatalFailure()) return;
   }
 }
@@ -307,6 +316,43 @@ TEST(DenseSweep, AChangedNodeIsHonoured) {
   EXPECT_EQ(r.evaluations, 1u);
   EXPECT_EQ(r.changes[net.find("y")->index()], 0u);
   EXPECT_EQ(r.changes[net.find("z")->index()], 1u);
+}
+
+// The sparse sweep's followers, by hand: n1, n2 and n3 hang off the gate g in a chain that
+// branches, m off the input c. When g changes they take their values without being scanned, and
+// still count as evaluations at their ranks (steps), as the buckets count them.
+TEST(DenseSweep, FollowersCountAsEvaluations) {
+  Network net = test::parse_or_fail(
+      "INPUT(a)\nINPUT(c)\nOUTPUT(z)\nOUTPUT(w)\n"
+      "g = AND(a, c)\nm = NOT(c)\nn1 = NOT(g)\nn2 = NOT(n1)\nn3 = BUFF(n1)\n"
+      "z = OR(n2, c)\nw = AND(n3, a)\n",
+      "bench");
+  Simulator s(net, levelized(net), with_form(SweepForm::sparse));
+  auto at = [&](const IterationResult& r, const char* name) {
+    return std::pair(r.state[net.find(name)->index()], r.changes[net.find(name)->index()]);
+  };
+  using P = std::pair<Value, std::uint32_t>;
+  EXPECT_EQ(s.settle(std::vector<Value>{1, 0}).evaluations, 7u);
+  // c rises: g and m from the scan, n1, n2, n3 as g's followers, then z and w.
+  const IterationResult& second = s.settle(std::vector<Value>{1, 1});
+  EXPECT_EQ(second.evaluations, 7u);
+  EXPECT_EQ(second.steps, 4u);
+  EXPECT_EQ(at(second, "m"), P(0, 1));
+  EXPECT_EQ(at(second, "n1"), P(0, 1));
+  EXPECT_EQ(at(second, "n2"), P(1, 1));
+  EXPECT_EQ(at(second, "n3"), P(0, 1));
+  EXPECT_EQ(at(second, "z"), P(1, 1));
+  EXPECT_EQ(at(second, "w"), P(0, 1));
+  // a falls: g, its followers and w (a reader of a and of n3); z, reached through n2, keeps 1.
+  const IterationResult& third = s.settle(std::vector<Value>{0, 1});
+  EXPECT_EQ(third.evaluations, 6u);
+  EXPECT_EQ(third.steps, 4u);
+  EXPECT_EQ(at(third, "m"), P(0, 0));
+  EXPECT_EQ(at(third, "n2"), P(0, 1));
+  EXPECT_EQ(at(third, "n3"), P(1, 1));
+  EXPECT_EQ(at(third, "z"), P(1, 0));
+  EXPECT_EQ(at(third, "w"), P(0, 0));
+  EXPECT_EQ(s.settle(std::vector<Value>{0, 1}).evaluations, 0u);
 }
 
 }  // namespace
