@@ -7,9 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <random>
 #include <string>
-#include <utility>
+#include <tuple>
 #include <vector>
 
 #include "engine/compiled/eval_program.hpp"
@@ -328,30 +329,25 @@ TEST(DenseSweep, FollowersCountAsEvaluations) {
       "z = OR(n2, c)\nw = AND(n3, a)\n",
       "bench");
   Simulator s(net, levelized(net), with_form(SweepForm::sparse));
-  auto at = [&](const IterationResult& r, const char* name) {
-    return std::pair(r.state[net.find(name)->index()], r.changes[net.find(name)->index()]);
+  // Each named node's value and change count.
+  using Want = std::tuple<const char*, Value, std::uint32_t>;
+  auto expect = [&](const IterationResult& r, std::initializer_list<Want> want) {
+    for (const auto& [name, value, count] : want) {
+      EXPECT_EQ(r.state[net.find(name)->index()], value) << name;
+      EXPECT_EQ(r.changes[net.find(name)->index()], count) << name;
+    }
   };
-  using P = std::pair<Value, std::uint32_t>;
   EXPECT_EQ(s.settle(std::vector<Value>{1, 0}).evaluations, 7u);
   // c rises: g and m from the scan, n1, n2, n3 as g's followers, then z and w.
   const IterationResult& second = s.settle(std::vector<Value>{1, 1});
   EXPECT_EQ(second.evaluations, 7u);
   EXPECT_EQ(second.steps, 4u);
-  EXPECT_EQ(at(second, "m"), P(0, 1));
-  EXPECT_EQ(at(second, "n1"), P(0, 1));
-  EXPECT_EQ(at(second, "n2"), P(1, 1));
-  EXPECT_EQ(at(second, "n3"), P(0, 1));
-  EXPECT_EQ(at(second, "z"), P(1, 1));
-  EXPECT_EQ(at(second, "w"), P(0, 1));
+  expect(second, {{"m", 0, 1}, {"n1", 0, 1}, {"n2", 1, 1}, {"n3", 0, 1}, {"z", 1, 1}, {"w", 0, 1}});
   // a falls: g, its followers and w (a reader of a and of n3); z, reached through n2, keeps 1.
   const IterationResult& third = s.settle(std::vector<Value>{0, 1});
   EXPECT_EQ(third.evaluations, 6u);
   EXPECT_EQ(third.steps, 4u);
-  EXPECT_EQ(at(third, "m"), P(0, 0));
-  EXPECT_EQ(at(third, "n2"), P(0, 1));
-  EXPECT_EQ(at(third, "n3"), P(1, 1));
-  EXPECT_EQ(at(third, "z"), P(1, 0));
-  EXPECT_EQ(at(third, "w"), P(0, 0));
+  expect(third, {{"m", 0, 0}, {"n2", 0, 1}, {"n3", 1, 1}, {"z", 1, 0}, {"w", 0, 0}});
   EXPECT_EQ(s.settle(std::vector<Value>{0, 1}).evaluations, 0u);
 }
 
