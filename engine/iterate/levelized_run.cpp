@@ -186,15 +186,16 @@ void LevelizedRun::build_sparse() {
   reach_begin_.push_back(static_cast<std::uint32_t>(reach_pos_.size()));
 }
 
-// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict) and a follower
-// that a sparse event reaches about 2, so dense pays once about a seventh of the nodes are
-// pending. The activity of a circuit varies from tact to tact (s13207: 373 to 1524 of 7951
+// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), a follower
+// that a sparse event reaches much less (callgrind, s9234: 23 instructions a follower, 78 a
+// scanned evaluation with what its change does); so dense pays once about a seventh of the nodes
+// are pending. The activity of a circuit varies from tact to tact (s13207: 373 to 1524 of 7951
 // nodes), and a switch from dense to sparse clears every count, so the choice follows a moving
 // average of the sweeps' evaluations rather than the last one. Measured with the followers
-// (run --passes 10, us per tact, the least of 5 runs; sparse / dense of the average's third,
-// fifth, seventh, tenth): s5378 5.25 / 5.21, 2.67, 2.67, 2.60; s13207 5.65 / 5.64, 5.67, 5.69,
-// 5.93; s15850 5.32 / 5.33, 5.33, 5.33, 6.54; s38417 24.4 / 24.1, 21.9, 19.7, 19.5; s38584 46.6
-// / 37.5, 21.0, 20.6, 20.9. The first run evaluates everything anyway.
+// (run --passes 10, us per tact, the least of 5 runs; always sparse, then adaptive with the
+// threshold at a third, a fifth, a seventh, a tenth): s5378 5.25; 5.21, 2.67, 2.67, 2.60. s13207
+// 5.65; 5.64, 5.67, 5.69, 5.93. s15850 5.32; 5.33, 5.33, 5.33, 6.54. s38417 24.4; 24.1, 21.9,
+// 19.7, 19.5. s38584 46.6; 37.5, 21.0, 20.6, 20.9. The first run evaluates everything anyway.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (options_.sweep != SweepForm::adaptive || changed == nullptr)
     return options_.sweep != SweepForm::sparse;
