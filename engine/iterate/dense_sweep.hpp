@@ -1,6 +1,6 @@
 #pragma once
 // Private to engine/iterate: the levelized sweep (levelized_run.hpp) computed for every node of
-// the tact at once, for tacts where a tenth of the nodes or more are pending. A sparse sweep pays
+// the tact at once, for tacts where a seventh of the nodes or more are pending. A sparse sweep pays
 // per event for the branches it cannot predict: which node is next, whether its value changed,
 // which readers it has. Here every node is evaluated, in runs of one rank and width (one operation
 // and arity, or a table run of gates padded to its width), each a loop without those branches. A
