@@ -30,6 +30,10 @@ namespace mvl {
 
 namespace {
 
+void set_bit(std::uint64_t* words, std::uint32_t k) {
+  words[k >> 6] |= std::uint64_t{1} << (k & 63);
+}
+
 // The truth table of a binary Boolean gate of 1 to 4 arguments, bit sum(arg_i << i) its value,
 // the arguments past n repeating the first; nullopt for any other node.
 std::optional<std::uint32_t> truth_table(EvalProgram::Op op, unsigned n) {
@@ -233,7 +237,6 @@ bool LevelizedRun::dense_sweep(IterationResult& r, const std::span<const VarId>*
 
 void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* changed) {
   if (sweep_densely(changed) && dense_sweep(r, changed)) return;
-  const std::uint64_t evaluations_before = r.evaluations;
   if (counts_written_) {
     // Every count: the others are zero anyway, and one fill costs less than a store per node
     // by position (run --passes 10, s, medians of 5: s15850 0.930 to 0.917, s13207 0.869 to
@@ -245,25 +248,21 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   std::uint64_t* const bits = sweep_bits_.data();
   bool follow = changed != nullptr;
   if (changed == nullptr) {
-    for (std::size_t p = 0; p < sweep_nodes_; ++p) bits[p >> 6] |= std::uint64_t{1} << (p & 63);
+    for (std::uint32_t p = 0; p < sweep_nodes_; ++p) set_bit(bits, p);
   } else {
     const auto offsets = net_.fanout_offsets();
     for (VarId v : *changed) {
       // A changed node (Iterator::run) need not be where its followers put it: no shortcut.
       follow &= !net_.is_node(v);
       for (std::uint32_t k = offsets[v.index()]; k < offsets[v.index() + 1]; ++k)
-        bits[fan_pos_[k] >> 6] |= std::uint64_t{1} << (fan_pos_[k] & 63);
+        set_bit(bits, fan_pos_[k]);
     }
   }
-  if (follow)
-    scan<true>(r);
-  else
-    scan<false>(r);
-  note_evaluations(r.evaluations - evaluations_before, changed == nullptr);
+  note_evaluations(follow ? scan<true>(r) : scan<false>(r), changed == nullptr);
 }
 
 template <bool kFollow>
-void LevelizedRun::scan(IterationResult& r) {
+std::uint64_t LevelizedRun::scan(IterationResult& r) {
   // Everything the loop reads is hoisted into locals: the stores into the state would otherwise
   // make the compiler reload each vector's data pointer per event.
   std::uint64_t* const bits = sweep_bits_.data();
@@ -273,12 +272,13 @@ void LevelizedRun::scan(IterationResult& r) {
   std::uint32_t* const changes = r.changes.data();
   const Gate* const gates = gates_.data();
   const std::uint32_t* const rank_end = rank_end_.data();
-  const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
-  const std::uint32_t* const fan_pos = fan_pos_.data();
+  // What a change makes pending: its readers' positions, or with the followers those of the
+  // readers that are not followers, its own and its followers'.
+  const std::uint32_t* const pend_begin =
+      kFollow ? reach_begin_.data() : net_.fanout_offsets().data();
+  const std::uint32_t* const pend_pos = kFollow ? reach_pos_.data() : fan_pos_.data();
   const std::uint32_t* const follow_begin = follow_begin_.data();
   const Follower* const followers = followers_.data();
-  const std::uint32_t* const reach_begin = reach_begin_.data();
-  const std::uint32_t* const reach_pos = reach_pos_.data();
   std::uint64_t* const step_bits = step_bits_.data();
   std::size_t touched = touched_count_;
   std::uint32_t* const touched_at = touched_.data();
@@ -299,7 +299,7 @@ void LevelizedRun::scan(IterationResult& r) {
       if (p >= end_of_rank) {  // the first evaluation of a higher rank
         while (rank_end[rank] <= p) ++rank;
         end_of_rank = rank_end[rank];
-        step_bits[rank >> 6] |= std::uint64_t{1} << (rank & 63);
+        set_bit(step_bits, rank);
       }
       Value x;
       if (g.table != kNoTable) [[likely]] {
@@ -327,17 +327,12 @@ void LevelizedRun::scan(IterationResult& r) {
           changes[d] = c;
           touched_at[touched] = d;
           touched += c;
-          const std::uint32_t k = e->rank_flip >> 1;
-          step_bits[k >> 6] |= std::uint64_t{1} << (k & 63);
+          set_bit(step_bits, e->rank_flip >> 1);
         }
-        const std::uint32_t* f = reach_pos + reach_begin[v];
-        const std::uint32_t* const end = reach_pos + reach_begin[v + 1];
-        for (; f != end; ++f) bits[*f >> 6] |= std::uint64_t{1} << (*f & 63);
-      } else {
-        const std::uint32_t* f = fan_pos + fan_begin[v];
-        const std::uint32_t* const end = fan_pos + fan_begin[v + 1];
-        for (; f != end; ++f) bits[*f >> 6] |= std::uint64_t{1} << (*f & 63);
       }
+      const std::uint32_t* f = pend_pos + pend_begin[v];
+      const std::uint32_t* const end = pend_pos + pend_begin[v + 1];
+      for (; f != end; ++f) set_bit(bits, *f);
       // Readers in this word join the scan at once; later words are read when reached.
       word |= bits[w];
       bits[w] = 0;
@@ -351,6 +346,7 @@ void LevelizedRun::scan(IterationResult& r) {
   }
   r.evaluations += evaluations;
   r.steps += steps;
+  return evaluations;
 }
 
 std::uint32_t LevelizedRun::next_rank(std::uint32_t from) const {

@@ -96,8 +96,8 @@ class LevelizedRun {
   std::vector<std::uint32_t> rank_end_;    // by rank, in order: the position after its last node
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   // For the sparse sweep, built by the first one (build_sparse), so that a network swept densely
-  // does not pay their 32 bytes a node and 4 a variable (and the followers' lists below, 8 bytes
-  // a variable, a follower and at most 4 a reader more): the positions of each variable's
+  // does not pay their 32 bytes a node and 4 a variable (the followers' lists below add 8 bytes
+  // a variable, 8 a follower and at most 4 a reader): the positions of each variable's
   // readers, at the Network's fanout offsets; the touched list; and by position the node, and
   // for a binary Boolean gate of 1 to 4 arguments its truth table over sum(arg_i << i), the
   // arguments past its arity repeating the first. Evaluated without the program's switch and
@@ -134,9 +134,10 @@ class LevelizedRun {
   bool sparse_built_ = false;
   void build_sparse();
   // The scan of the sparse sweep, the pending bits set; kFollow: the start solved the system (a
-  // run of changed inputs and registers), so a change reaches its followers at once.
+  // run of changed inputs and registers), so a change reaches its followers at once. Returns its
+  // evaluations.
   template <bool kFollow>
-  void scan(IterationResult& r);
+  std::uint64_t scan(IterationResult& r);
   std::optional<DenseSweep> dense_;
   // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
   // 1 / kRecentWeight; a run of every equation starts it afresh.
