@@ -131,7 +131,7 @@ void LevelizedRun::build_sparse() {
   for (std::uint32_t v = 0; v < net_.var_count(); ++v)
     for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
   touched_.assign(net_.var_count(), 0);
-  gates_.resize(node_at.size());
+  gates_.resize(node_at.size() + 1);  // the last one ends the lists
   // By variable: for a follower, 2 | its flip (its value with the argument at 0); 0 otherwise.
   std::vector<std::uint8_t> follows(net_.var_count(), 0);
   for (std::size_t p = 0; p < node_at.size(); ++p) {
@@ -153,19 +153,16 @@ void LevelizedRun::build_sparse() {
     rank_index[p] = k;
   }
   step_bits_.assign(rank_end_.size() / 64 + 1, 0);
-  follow_begin_.reserve(net_.var_count() + 1);
-  reach_begin_.reserve(net_.var_count() + 1);
   // The scan evaluates the nodes that are not followers, and the followers of inputs and
   // registers; each of them lists its followers' whole trees (flips composed down each chain), so
   // that every follower of a node is in one list.
   std::vector<std::uint32_t> reach;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (follower, composed flip)
-  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
-    follow_begin_.push_back(static_cast<std::uint32_t>(followers_.size()));
-    reach_begin_.push_back(static_cast<std::uint32_t>(reach_pos_.size()));
-    const bool scanned =
-        net_.is_node(VarId(v)) && (follows[v] == 0 || !net_.is_node(net_.args(VarId(v))[0]));
-    if (!scanned) continue;
+  for (std::uint32_t p = 0; p < node_at.size(); ++p) {
+    const std::uint32_t v = node_at[p];
+    gates_[p].follow = static_cast<std::uint32_t>(followers_.size());
+    gates_[p].reach = static_cast<std::uint32_t>(reach_pos_.size());
+    if (follows[v] != 0 && net_.is_node(net_.args(VarId(v))[0])) continue;
     reach.clear();
     stack.assign(1, {v, 0});
     while (!stack.empty()) {
@@ -186,8 +183,8 @@ void LevelizedRun::build_sparse() {
     reach.erase(std::unique(reach.begin(), reach.end()), reach.end());
     reach_pos_.insert(reach_pos_.end(), reach.begin(), reach.end());
   }
-  follow_begin_.push_back(static_cast<std::uint32_t>(followers_.size()));
-  reach_begin_.push_back(static_cast<std::uint32_t>(reach_pos_.size()));
+  gates_.back().follow = static_cast<std::uint32_t>(followers_.size());
+  gates_.back().reach = static_cast<std::uint32_t>(reach_pos_.size());
 }
 
 // A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), a follower
@@ -272,12 +269,10 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
   std::uint32_t* const changes = r.changes.data();
   const Gate* const gates = gates_.data();
   const std::uint32_t* const rank_end = rank_end_.data();
-  // What a change makes pending: its readers' positions, or with the followers those of the
-  // readers that are not followers, its own and its followers'.
-  const std::uint32_t* const pend_begin =
-      kFollow ? reach_begin_.data() : net_.fanout_offsets().data();
+  // What a change makes pending: its readers' positions (by variable), or with the followers
+  // those of the readers that are not followers, its own and its followers' (by position).
+  const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
   const std::uint32_t* const pend_pos = kFollow ? reach_pos_.data() : fan_pos_.data();
-  const std::uint32_t* const follow_begin = follow_begin_.data();
   const Follower* const followers = followers_.data();
   std::uint64_t* const step_bits = step_bits_.data();
   std::size_t touched = touched_count_;
@@ -316,8 +311,8 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
       touched_at[touched++] = v;
       if constexpr (kFollow) {
         // Each follower is evaluated here, once: its argument changed only now.
-        const Follower* e = followers + follow_begin[v];
-        const Follower* const e_end = followers + follow_begin[v + 1];
+        const Follower* e = followers + g.follow;
+        const Follower* const e_end = followers + gates[p + 1].follow;
         evaluations += static_cast<std::uint64_t>(e_end - e);
         for (; e != e_end; ++e) {
           const std::uint32_t d = e->node;
@@ -330,8 +325,8 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
           set_bit(step_bits, e->rank_flip >> 1);
         }
       }
-      const std::uint32_t* f = pend_pos + pend_begin[v];
-      const std::uint32_t* const end = pend_pos + pend_begin[v + 1];
+      const std::uint32_t* f = pend_pos + (kFollow ? g.reach : fan_begin[v]);
+      const std::uint32_t* const end = pend_pos + (kFollow ? gates[p + 1].reach : fan_begin[v + 1]);
       for (; f != end; ++f) set_bit(bits, *f);
       // Readers in this word join the scan at once; later words are read when reached.
       word |= bits[w];

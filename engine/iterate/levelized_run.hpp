@@ -96,8 +96,8 @@ class LevelizedRun {
   std::vector<std::uint32_t> rank_end_;    // by rank, in order: the position after its last node
   std::vector<std::uint64_t> sweep_bits_;  // bit p: position p is pending
   // For the sparse sweep, built by the first one (build_sparse), so that a network swept densely
-  // does not pay their 32 bytes a node and 4 a variable (the followers' lists below add 8 bytes
-  // a variable, 8 a follower and at most 4 a reader): the positions of each variable's
+  // does not pay their 40 bytes a node and 4 a variable (the followers' lists below add 8 bytes
+  // a follower and at most 4 a reader): the positions of each variable's
   // readers, at the Network's fanout offsets; the touched list; and by position the node, and
   // for a binary Boolean gate of 1 to 4 arguments its truth table over sum(arg_i << i), the
   // arguments past its arity repeating the first. Evaluated without the program's switch and
@@ -105,10 +105,14 @@ class LevelizedRun {
   // medians of 5: s9234 0.360 to 0.341, s13207 0.867 to 0.848, s15850 0.952 to 0.908). Any other
   // node: kNoTable, by the program.
   static constexpr std::uint32_t kNoTable = ~std::uint32_t{0};
+  // With the node's lists of the followers' sweep (below), which end where the next position's
+  // begin: read with the gate, they cost no access of their own (per tact, cachegrind, s13207:
+  // the scan's L1 misses 1,181 to 1,102 with the lists' offsets by variable moved here).
   struct Gate {
     std::uint32_t node = 0;
     std::uint32_t table = kNoTable;
     std::uint32_t arg[4] = {};
+    std::uint32_t follow = 0, reach = 0;  // into followers_, reach_pos_
   };
   std::vector<std::uint32_t> fan_pos_;
   std::vector<Gate> gates_;
@@ -116,8 +120,8 @@ class LevelizedRun {
   // exactly when its argument does, to the argument's new value (xor its flip); so when a
   // variable changes in a sweep that starts from a solution, its followers take their values at
   // once, without a pass through the pending bits, the scan and the truth table (three fifths of
-  // the gates of s9234, s13207, s15850 are followers, mostly of other followers). By variable, at
-  // offsets of their own, for those such a sweep evaluates (the nodes that are not followers, and
+  // the gates of s9234, s13207, s15850 are followers, mostly of other followers). By position,
+  // at the Gate's offsets, for those such a sweep evaluates (the nodes that are not followers, and
   // the followers of inputs and registers): the followers reached through chains of followers
   // (node, rank index << 1 | the flips composed), and the positions its change makes pending,
   // the readers of it and of those followers that are not followers. Each follower of a node is in
@@ -126,7 +130,6 @@ class LevelizedRun {
     std::uint32_t node = 0;
     std::uint32_t rank_flip = 0;
   };
-  std::vector<std::uint32_t> follow_begin_, reach_begin_;
   std::vector<Follower> followers_;
   std::vector<std::uint32_t> reach_pos_;
   // Bit k: the sweep evaluated a node of rank index k (a step), for followers and gates alike.
