@@ -29,6 +29,11 @@ Iterator::Iterator(Iterator&&) noexcept = default;
 
 bool Iterator::sweeps() const { return levelized_ && levelized_->sweeps(); }
 
+std::optional<std::span<const std::uint32_t>> Iterator::changed_nodes() const {
+  if (!sweeps() || levelized_->counts_written()) return std::nullopt;
+  return levelized_->touched();
+}
+
 const EvalProgram* Iterator::program() const {
   return levelized_ ? &levelized_->program() : nullptr;
 }

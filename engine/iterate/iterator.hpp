@@ -10,6 +10,7 @@
 //     cycle itself.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -90,6 +91,10 @@ class Iterator {
   // Whether the levelized trace runs as one sweep in rank order (levelized_run.hpp: an acyclic
   // network, no block that may refuse, no observer).
   bool sweeps() const;
+  // The nodes the last run changed (one may have changed back), when the run kept that list: the
+  // levelized trace's sweep in its sparse form. nullopt otherwise (a dense sweep writes every
+  // count instead, other traces keep no list).
+  std::optional<std::span<const std::uint32_t>> changed_nodes() const;
 
  private:
   friend class IterationRun;

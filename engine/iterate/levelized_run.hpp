@@ -41,6 +41,8 @@ class LevelizedRun {
   // after a dense sweep, none: the next run writes or clears every node's count itself.
   std::span<const std::uint32_t> touched() const { return {touched_.data(), touched_count_}; }
   void clear_touched() { touched_count_ = 0; }
+  // The last sweep was dense (touched() lists none of what it changed).
+  bool counts_written() const { return counts_written_; }
   const EvalProgram& program() const { return prog_; }
   bool sweeps() const { return sweep_; }
 

@@ -26,10 +26,14 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
   copy_of_.assign(net.registers().size(), kNotCopy);
   for (std::uint32_t i = 0; i < net.registers().size(); ++i) {
     const VarId r = net.registers()[i];
-    if (memory_at_[i] != kNoMemory) continue;
+    if (memory_at_[i] != kNoMemory) {
+      other_regs_.push_back(i);
+      continue;
+    }
     const BoolForm form = net.block(r).bool_form();
     if (net.may_fail(r)) {
       checked_regs_.push_back(i);
+      other_regs_.push_back(i);
     } else if (form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
                net.args(r).size() == 1) {
       const VarId from = net.args(r)[0];
@@ -41,6 +45,7 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       }
     } else {
       plain_regs_.push_back(i);
+      other_regs_.push_back(i);
     }
   }
   changed_.resize(net.inputs().size() + net.registers().size());
@@ -56,6 +61,8 @@ void Simulator::reset(bool zero_registers) {
       if (!net_.initial_given(r)) last_.state[r.index()] = 0;
   fresh_ = true;
   changed_count_ = 0;
+  clean_ = false;
+  marked_count_ = 0;
   tact_ = evaluations_ = steps_ = 0;
   if (active_) set_active_structure(true);  // a fresh tracker: its first tact recomputes
   for (std::size_t i = 0; i < memory_at_.size(); ++i) {
@@ -69,8 +76,10 @@ const IterationResult& Simulator::settle(std::span<const Value> inputs) {
   State state = std::move(last_.state);
   const auto ins = net_.inputs();
   const Value* const values = inputs.data();
-  commit(ins.first(std::min(ins.size(), inputs.size())), state.data(),
-         [values](std::size_t i) { return values[i]; });
+  const VarId* const in = ins.data();
+  commit(
+      std::min(ins.size(), inputs.size()), state.data(), [in](std::size_t i) { return in[i]; },
+      [values](std::size_t i) { return values[i]; });
   if (active_ && active_->update(state, tact_))
     active_iterator_.emplace(net_, Trace::steps(active_->structure().rank_sets()), options_);
   solve(std::move(state));
@@ -81,6 +90,45 @@ const IterationResult& Simulator::settle(std::span<const Value> inputs) {
 const IterationResult& Simulator::resettle() {
   solve(std::move(last_.state));
   return last_;
+}
+
+// Through locals: the stores into marked_ would otherwise make the compiler reload every member
+// per variable.
+template <class Source>
+void Simulator::mark_readers(std::size_t n, const Source& source) {
+  const std::uint32_t* const begin = readers_begin_.data();
+  const std::uint32_t* const readers = readers_.data();
+  const std::uint64_t* const read = read_by_copy_.data();
+  Marked* const first = marked_.data();
+  Marked* out = first + marked_count_;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t v = source(i);
+    if ((read[v >> 6] >> (v & 63) & 1) == 0) continue;
+    for (std::uint32_t k = begin[v], end = begin[v + 1]; k < end; ++k) *out++ = {readers[k], v};
+  }
+  marked_count_ = static_cast<std::size_t>(out - first);
+}
+
+void Simulator::build_readers() {
+  const auto regs = net_.registers();
+  readers_begin_.assign(net_.var_count() + 1, 0);
+  auto each_copy = [&](const auto& visit) {
+    for (std::uint32_t i = 0; i < regs.size(); ++i)
+      if (copy_of_[i] != kNotCopy) visit(copy_of_[i], regs[i].index());
+    for (std::size_t k = 0; k < copy_regs_.size(); ++k)
+      visit(copy_from_[k], regs[copy_regs_[k]].index());
+  };
+  each_copy([&](std::uint32_t source, std::uint32_t) { ++readers_begin_[source + 1]; });
+  for (std::size_t v = 0; v < net_.var_count(); ++v) readers_begin_[v + 1] += readers_begin_[v];
+  readers_.resize(readers_begin_.back());
+  std::vector<std::uint32_t> at(readers_begin_.begin(), readers_begin_.end() - 1);
+  each_copy([&](std::uint32_t source, std::uint32_t r) { readers_[at[source]++] = r; });
+  read_by_copy_.assign(net_.var_count() / 64 + 1, 0);
+  for (std::size_t v = 0; v < net_.var_count(); ++v)
+    if (readers_begin_[v + 1] != readers_begin_[v])
+      read_by_copy_[v >> 6] |= std::uint64_t{1} << (v & 63);
+  marked_.resize(readers_.size());
+  marked_next_.resize(readers_.size());
 }
 
 void Simulator::solve(State state) {
@@ -94,6 +142,18 @@ void Simulator::solve(State state) {
   // After an oscillation the state is where the iteration stopped, not a solution: seeding the
   // next run with what changes then would take the oscillating nodes for settled.
   fresh_ = last_.status != IterationStatus::solved;
+  if (clean_) {
+    const auto nodes = it.changed_nodes();
+    if (fresh_ || !nodes || marked_count_ != 0) {
+      clean_ = false;
+    } else {
+      if (readers_begin_.empty()) build_readers();
+      const VarId* const changed = changed_.data();
+      mark_readers(changed_count_, [changed](std::size_t i) { return changed[i].index(); });
+      const std::uint32_t* const node = nodes->data();
+      mark_readers(nodes->size(), [node](std::size_t i) { return node[i]; });
+    }
+  }
   changed_count_ = 0;
   evaluations_ += last_.evaluations;
   steps_ += last_.steps;
@@ -104,8 +164,9 @@ bool Simulator::clock() {
   // The levelized trace's compiled program has the registers' equations too.
   const EvalProgram* program = iterator_->program();
   Value* const next = next_regs_.data();
-  for (std::size_t k = 0; k < copy_regs_.size(); ++k)
-    next[copy_regs_[k]] = last_.state[copy_from_[k]];
+  if (!clean_)
+    for (std::size_t k = 0; k < copy_regs_.size(); ++k)
+      next[copy_regs_[k]] = last_.state[copy_from_[k]];
   if (program != nullptr) {
     const Value* const state = last_.state.data();
     Value* const scratch = scratch_.data();
@@ -124,11 +185,29 @@ bool Simulator::clock() {
   }
   if (!memory_.empty() && !clock_memories()) return false;
   evaluations_ += regs.size();
-  // A copy reads a variable that is no register, which the commit leaves as it is.
   Value* const state = last_.state.data();
+  const VarId* const reg = regs.data();
+  if (clean_) {
+    // Each marked copy reads its source before any register changes.
+    Value* const marked_next = marked_next_.data();
+    const Marked* const marked = marked_.data();
+    for (std::size_t k = 0; k < marked_count_; ++k) marked_next[k] = state[marked[k].source];
+    commit(
+        marked_count_, state, [marked](std::size_t k) { return VarId(marked[k].reg); },
+        [marked_next](std::size_t k) { return marked_next[k]; });
+    const std::uint32_t* const other = other_regs_.data();
+    commit(
+        other_regs_.size(), state, [reg, other](std::size_t k) { return reg[other[k]]; },
+        [next, other](std::size_t k) { return next[other[k]]; });
+    marked_count_ = 0;
+    return true;
+  }
+  // A copy reads a variable that is no register, which the commit leaves as it is.
   const std::uint32_t* const copy_of = copy_of_.data();
-  commit(regs, state,
-         [&](std::size_t i) { return copy_of[i] != kNotCopy ? state[copy_of[i]] : next[i]; });
+  commit(
+      regs.size(), state, [reg](std::size_t i) { return reg[i]; },
+      [&](std::size_t i) { return copy_of[i] != kNotCopy ? state[copy_of[i]] : next[i]; });
+  clean_ = true;
   return true;
 }
 
@@ -136,14 +215,13 @@ bool Simulator::clock() {
 // (with a branch per register, s5378 took 3.8 us per tact instead of 3.55, run --passes 10).
 // Written through locals into a buffer that does not grow: resize() filled the new entries and
 // the stores made the compiler load each id twice.
-template <class ValueOf>
-void Simulator::commit(std::span<const VarId> vars, Value* state, const ValueOf& value_of) {
-  if (changed_.size() < changed_count_ + vars.size()) changed_.resize(changed_count_ + vars.size());
+template <class IdOf, class ValueOf>
+void Simulator::commit(std::size_t n, Value* state, const IdOf& id_of, const ValueOf& value_of) {
+  if (changed_.size() < changed_count_ + n) changed_.resize(changed_count_ + n);
   VarId* const begin = changed_.data() + changed_count_;
   VarId* out = begin;
-  const VarId* const in = vars.data();
-  for (std::size_t i = 0, n = vars.size(); i < n; ++i) {
-    const VarId id = in[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    const VarId id = id_of(i);
     const Value x = value_of(i);
     Value& v = state[id.index()];
     *out = id;
@@ -162,6 +240,7 @@ void Simulator::set_register(VarId reg, Value v) {
   Value& slot = last_.state[reg.index()];
   if (slot == v) return;
   slot = v;
+  clean_ = false;
   note_changed(reg);
 }
 
@@ -212,6 +291,7 @@ bool Simulator::force_unknown(std::span<const VarId> nodes) {
     last_.state[v.index()] = *net_.domain(v).unknown();
     note_changed(v);
   }
+  clean_ = clean_ && nodes.empty();
   return true;
 }
 

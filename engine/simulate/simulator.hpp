@@ -66,9 +66,10 @@ class Simulator {
 
  private:
   void solve(State state);
-  // Writes value_of(i) into vars[i] and appends those that changed to changed_.
-  template <class ValueOf>
-  void commit(std::span<const VarId> vars, Value* state, const ValueOf& value_of);
+  // Writes value_of(i) into variable id_of(i), i < n, and appends those that changed to
+  // changed_.
+  template <class IdOf, class ValueOf>
+  void commit(std::size_t n, Value* state, const IdOf& id_of, const ValueOf& value_of);
 
   const Network& net_;
   std::optional<Iterator> iterator_;  // always set; replaced by set_trace
@@ -101,6 +102,33 @@ class Simulator {
   // register.
   static constexpr std::uint32_t kNotCopy = UINT32_MAX;
   std::vector<std::uint32_t> copy_of_;
+  // The copies' clock from what changed. While clean_, every copy register (both kinds above)
+  // holds what its source held at the last clock, except those in marked_: their source changed
+  // since (an input or a register at the last clock, a node the settle changed). Then the clock
+  // moves the marked copies only, since a register whose source did not change keeps its value
+  // (per tact, cachegrind, s13207, 669 copies of which about 60 marked: the marks and the clock
+  // take 8,500 instructions, 150 L1 misses and 61 mispredicted branches, where the clock of every
+  // register took 12,000, 345 and 70). Any other change of the state (set_register,
+  // force_unknown, a second settle before the clock, a run that ends without a solution or keeps
+  // no list of the nodes it changed: Iterator::changed_nodes) leaves it unclean until a clock of
+  // every register.
+  bool clean_ = false;
+  struct Marked {
+    std::uint32_t reg, source;  // VarId indices
+  };
+  std::vector<Marked> marked_;  // one entry a copy register, marked_count_ in use
+  std::vector<Value> marked_next_;
+  std::size_t marked_count_ = 0;
+  // By variable: the copy registers that read it (built by the first clean settle, so that a
+  // circuit swept densely does not pay its 4 bytes a variable).
+  std::vector<std::uint32_t> readers_begin_, readers_;
+  std::vector<std::uint64_t> read_by_copy_;  // bit v: variable v has copy readers
+  void build_readers();
+  // Marks the copy registers that read the variables source(i), i < n.
+  template <class Source>
+  void mark_readers(std::size_t n, const Source& source);
+  // The ordinals of the registers that are no copy (plain, checked, memory), for the clean clock.
+  std::vector<std::uint32_t> other_regs_;
   // Active-structure mode: the tracker and the iterator of its ranked trace.
   std::unique_ptr<ActiveStructureTracker> active_;
   std::optional<Iterator> active_iterator_;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <string>
 
 #include "engine/compiled/eval_program.hpp"
 #include "engine/iterate/iterator.hpp"
@@ -340,6 +341,55 @@ TEST(Levelized, RerunResetsChangeCounts) {
   other.changes.assign(net.var_count(), 7);
   it.rerun(other, only_a);
   for (auto c : other.changes) EXPECT_EQ(c, 0u);
+}
+
+// What the Simulator's clock learns from a run (Iterator::changed_nodes): the nodes the sparse
+// sweep changed, none left out; nothing from the dense sweep (which writes every count instead)
+// or from the buckets and the event trace.
+TEST(Levelized, ChangedNodesAreThoseOfTheSparseSweep) {
+  Network net = test::parse_or_fail(
+      "input a, b\nnode x = and(a, b)\nnode y = not(x)\nnode z = or(a, b)\noutput y, z\n");
+  auto names = [&](const Iterator& it) {
+    std::set<std::string> s;
+    const auto nodes = it.changed_nodes();
+    for (std::uint32_t v : *nodes) s.insert(std::string(net.name(VarId(v))));
+    return s;
+  };
+  IterationOptions sparse;
+  sparse.sweep = SweepForm::sparse;
+  Iterator it(net, levelized(net), sparse);
+  IterationResult r;
+  r.state = net.first_state();
+  it.rerun(r);
+  ASSERT_TRUE(it.changed_nodes().has_value());
+  EXPECT_EQ(names(it), (std::set<std::string>{"y"}));  // from 0: y = not(0); x, z stay 0
+  r.state[net.find("a")->index()] = 1;
+  const VarId only_a[] = {*net.find("a")};
+  it.rerun(r, only_a);
+  EXPECT_EQ(names(it), (std::set<std::string>{"z"}));  // x = and(1, 0) stays 0
+  r.state[net.find("b")->index()] = 1;
+  const VarId only_b[] = {*net.find("b")};
+  it.rerun(r, only_b);
+  EXPECT_EQ(names(it), (std::set<std::string>{"x", "y"}));
+
+  IterationOptions dense;
+  dense.sweep = SweepForm::dense;
+  Iterator dense_it(net, levelized(net), dense);
+  IterationResult d;
+  d.state = net.first_state();
+  dense_it.rerun(d);
+  EXPECT_FALSE(dense_it.changed_nodes().has_value());
+  test::SilentObserver silent;
+  IterationOptions observed;
+  observed.observer = &silent;
+  Iterator buckets(net, levelized(net), observed);
+  Iterator event(net, Trace::event(net));
+  for (Iterator* other : {&buckets, &event}) {
+    IterationResult o;
+    o.state = net.first_state();
+    other->rerun(o);
+    EXPECT_FALSE(other->changed_nodes().has_value());
+  }
 }
 
 // The sweep (levelized_run.hpp: acyclic networks, no observer) against the buckets (forced by an

@@ -4,12 +4,14 @@
 // every register changes at once, a counter mod 3, the initial values), reset(), the evaluation
 // count of every tact and the exact subsets the event trace evaluates after tact 0 (the fanout of
 // the inputs and registers that changed), a ring of three inverters that oscillates in tact 0 and
-// again in tact 1, force_unknown on a binary and on a Kleene domain, and a latch solved by
-// iteration that holds its value across tacts.
+// again in tact 1, force_unknown on a binary and on a Kleene domain, a latch solved by iteration
+// that holds its value across tacts, and the clock of only the flip-flops whose source changed
+// against the clock of every register on random circuits.
 #include "engine/simulate/simulator.hpp"
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "engine/structure/structure.hpp"
 #include "netlists/netlist_reader.hpp"
 #include "support/bench_counter.hpp"
+#include "support/sweep_testing.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -497,6 +500,84 @@ q = OR(t1, t2, t3)
 )");
   Simulator sim(latch, Trace::event(latch));
   EXPECT_EQ(run(sim, {"11", "01", "00", "01", "10", "00", "01", "11", "01"}), kLatchOutputs);
+}
+
+// Inputs i0.., flip-flops q0.. and gates g0.. reading any earlier signal; flip-flop d reads a gate
+// (d % 4 == 0 or 3), an input (1) or the next flip-flop (2: chains, and swaps when there are two).
+std::string random_sequential_bench(std::mt19937_64& rng, int inputs, int dffs, int gates) {
+  static constexpr const char* kKinds[] = {"AND", "NAND", "OR", "NOR", "XOR", "NOT", "BUFF"};
+  std::string text;
+  std::vector<std::string> signals;
+  for (int i = 0; i < inputs; ++i) {
+    text += "INPUT(i" + std::to_string(i) + ")\n";
+    signals.push_back("i" + std::to_string(i));
+  }
+  for (int d = 0; d < dffs; ++d) signals.push_back("q" + std::to_string(d));
+  for (int g = 0; g < gates; ++g) {
+    const std::string kind = kKinds[rng() % 7];
+    const int arity = kind == "NOT" || kind == "BUFF" ? 1 : 2 + static_cast<int>(rng() % 2);
+    std::string line = "g" + std::to_string(g) + " = " + kind + "(";
+    for (int a = 0; a < arity; ++a) line += (a ? ", " : "") + signals[rng() % signals.size()];
+    text += line + ")\n";
+    signals.push_back("g" + std::to_string(g));
+  }
+  for (int d = 0; d < dffs; ++d) {
+    const std::string source = d % 4 == 1   ? "i" + std::to_string(rng() % inputs)
+                               : d % 4 == 2 ? "q" + std::to_string((d + 1) % dffs)
+                                            : "g" + std::to_string(rng() % gates);
+    text += "q" + std::to_string(d) + " = DFF(" + source + ")\n";
+  }
+  text += "OUTPUT(g" + std::to_string(gates - 1) + ")\n";
+  return text;
+}
+
+// The sparse sweep's simulator clocks only the copies whose source changed (simulator.hpp,
+// clean_); the buckets' (an observer turns the sweep off) clocks every register. Every state after
+// each settle and each clock must agree, through tacts that change one input or all, a register
+// set by hand, a second settle before the clock, and a reset.
+TEST(Simulator, CopiesClockedFromWhatChangedEqualEveryRegisterClocked) {
+  std::mt19937_64 rng(20261213);
+  test::SilentObserver silent;
+  IterationOptions observed;
+  observed.observer = &silent;
+  IterationOptions sparse;
+  sparse.sweep = SweepForm::sparse;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int inputs = 1 + static_cast<int>(rng() % 6);
+    const int dffs = 2 + static_cast<int>(rng() % 8);
+    const Network net =
+        bench(random_sequential_bench(rng, inputs, dffs, 10 + static_cast<int>(rng() % 40)));
+    Simulator every(net, test::levelized(net), observed);
+    Simulator changed(net, test::levelized(net), sparse);
+    std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
+    for (int t = 0; t < 50; ++t) {
+      if (t % 10 < 3) {
+        for (Value& v : in) v = rng() % 2;
+      } else if (t % 10 < 7) {
+        in[rng() % in.size()] ^= 1;
+      }
+      ASSERT_EQ(every.settle(in).status, IterationStatus::solved);
+      ASSERT_EQ(changed.settle(in).status, IterationStatus::solved);
+      if (t == 23) {
+        ASSERT_EQ(every.resettle().status, IterationStatus::solved);
+        ASSERT_EQ(changed.resettle().status, IterationStatus::solved);
+      }
+      ASSERT_EQ(changed.state(), every.state()) << "trial " << trial << " tact " << t;
+      if (t == 17) {
+        const VarId q = net.registers()[rng() % net.registers().size()];
+        const Value flipped = every.state()[q.index()] ^ 1;
+        every.set_register(q, flipped);
+        changed.set_register(q, flipped);
+      }
+      ASSERT_TRUE(every.clock());
+      ASSERT_TRUE(changed.clock());
+      ASSERT_EQ(changed.state(), every.state()) << "trial " << trial << " clock " << t;
+      if (t == 37) {
+        every.reset();
+        changed.reset();
+      }
+    }
+  }
 }
 
 }  // namespace
