@@ -153,7 +153,7 @@ TEST(Simulator, IscasS27AgainstItsEquationsWrittenOut) {
   ASSERT_TRUE(loaded) << diags.to_string();
   const Network& net = *loaded;
   const Structure structure = Structure::compute(net);
-  for (Trace trace : {Trace::event(net), Trace::ranked(structure), Trace::simple(net)}) {
+  for (const Trace& trace : {Trace::event(net), Trace::ranked(structure), Trace::simple(net)}) {
     Simulator sim(net, trace);
     int g5 = 0, g6 = 0, g7 = 0;  // the DFFs, 0 before tact 0
     std::uint32_t seed = 12345;
@@ -443,14 +443,14 @@ q = OR(t1, t2)
 )";
 
 // en d per tact: transparent (q = d) while en = 1, holding while en = 0.
-const std::vector<std::string> kLatchStimulus = {"11", "01", "00", "01", "10",
+const std::vector<std::string> latch_stimulus = {"11", "01", "00", "01", "10",
                                                  "00", "01", "11", "01"};
-const std::vector<std::string> kLatchOutputs = {"1", "1", "1", "1", "0", "0", "0", "1", "1"};
+const std::vector<std::string> latch_outputs = {"1", "1", "1", "1", "0", "0", "0", "1", "1"};
 
 TEST(Simulator, LatchHoldsItsValueUnderSeidel) {
   const Network net = bench(kLatch);
   Simulator sim(net, Trace::seidel(net));
-  EXPECT_EQ(run(sim, kLatchStimulus), kLatchOutputs);
+  EXPECT_EQ(run(sim, latch_stimulus), latch_outputs);
 }
 
 VarId node(const Network& net, std::string_view name) { return var(net, name); }
@@ -463,9 +463,9 @@ TEST(Simulator, WhichHoldValueTheTraceFindsDependsOnTheCut) {
   const Network net = bench(kLatch);
   const VarId ne = node(net, "ne"), t1 = node(net, "t1"), t2 = node(net, "t2"), q = node(net, "q");
   Simulator cut_q(net, Trace::steps({{ne, t1}, {t2}, {q}}));
-  EXPECT_EQ(run(cut_q, kLatchStimulus), kLatchOutputs);
+  EXPECT_EQ(run(cut_q, latch_stimulus), latch_outputs);
   Simulator cut_t2(net, Trace::steps({{ne, t1}, {q}, {t2}}));
-  EXPECT_EQ(run(cut_t2, kLatchStimulus),
+  EXPECT_EQ(run(cut_t2, latch_stimulus),
             (std::vector<std::string>{"1", "0", "0", "0", "0", "0", "0", "1", "0"}));
 }
 
@@ -499,7 +499,7 @@ t3 = AND(d, q)
 q = OR(t1, t2, t3)
 )");
   Simulator sim(latch, Trace::event(latch));
-  EXPECT_EQ(run(sim, {"11", "01", "00", "01", "10", "00", "01", "11", "01"}), kLatchOutputs);
+  EXPECT_EQ(run(sim, {"11", "01", "00", "01", "10", "00", "01", "11", "01"}), latch_outputs);
 }
 
 // Inputs i0.., flip-flops q0.. and gates g0.. reading any earlier signal; flip-flop d reads a gate
