@@ -355,9 +355,12 @@ TEST(Levelized, ChangedNodesAreThoseOfTheSparseSweep) {
     for (std::uint32_t v : *nodes) s.insert(std::string(net.name(VarId(v))));
     return s;
   };
-  IterationOptions sparse;
-  sparse.sweep = SweepForm::sparse;
-  Iterator it(net, levelized(net), sparse);
+  auto form = [](SweepForm f) {
+    IterationOptions o;
+    o.sweep = f;
+    return o;
+  };
+  Iterator it(net, levelized(net), form(SweepForm::sparse));
   IterationResult r;
   r.state = net.first_state();
   it.rerun(r);
@@ -372,19 +375,13 @@ TEST(Levelized, ChangedNodesAreThoseOfTheSparseSweep) {
   it.rerun(r, only_b);
   EXPECT_EQ(names(it), (std::set<std::string>{"x", "y"}));
 
-  IterationOptions dense;
-  dense.sweep = SweepForm::dense;
-  Iterator dense_it(net, levelized(net), dense);
-  IterationResult d;
-  d.state = net.first_state();
-  dense_it.rerun(d);
-  EXPECT_FALSE(dense_it.changed_nodes().has_value());
   test::SilentObserver silent;
   IterationOptions observed;
   observed.observer = &silent;
+  Iterator dense(net, levelized(net), form(SweepForm::dense));
   Iterator buckets(net, levelized(net), observed);
   Iterator event(net, Trace::event(net));
-  for (Iterator* other : {&buckets, &event}) {
+  for (Iterator* other : {&dense, &buckets, &event}) {
     IterationResult o;
     o.state = net.first_state();
     other->rerun(o);
