@@ -127,6 +127,7 @@ class Circuit:
         self.errors = []
         self.broken = False  # a step failed: no further rounds
         self.samples = {}    # tool -> the rate of each round
+        self.rounds = []     # per round: tool -> its rate in that round
         self.rate = {}       # tool -> vectors (cycles) per second: the median
         self.checks = {}     # tool -> checksum equal
         self.instr = {}      # tool -> callgrind instructions per vector
@@ -268,10 +269,16 @@ class Circuit:
         return tools
 
     def measure_round(self, r):
+        self.rounds.append({})
         for t, f in self.tools():  # interleaved, so that a change of load hits every tool
             v = f(r)
             if v is not None:
                 self.samples.setdefault(t, []).append(v)
+                self.rounds[-1][t] = v
+
+    def paired(self, x, y):
+        """The ratio x / y of each round that measured both, back to back."""
+        return [r[x] / r[y] for r in self.rounds if x in r and y in r]
 
     def finish(self):
         for t, _ in self.tools():
@@ -283,6 +290,12 @@ class Circuit:
 
 def ratio(x, y):
     return "-" if x is None or y is None else "%.2f" % (x / y)
+
+
+def paired_ratio(ratios):
+    if not ratios:
+        return "-"
+    return "%.2f (%.2f - %.2f)" % (statistics.median(ratios), min(ratios), max(ratios))
 
 
 def rate_range(samples):
@@ -346,6 +359,17 @@ def report(a, circuits, started, loads):
         lines.append("| %s | %s |" % (c.c, " | ".join(
             rate_range(c.samples.get(t)) for t in
             ("scalar", "parallel", "parallel_streams", "icarus", "verilator"))))
+    # The ratio itself, round by round: how far it moves between rounds whose tools ran seconds
+    # apart (a slow spell can still hit one of them and not the other).
+    lines += ["", "Ratios within each round (the tools of a circuit run back to back): median "
+              "(lowest - highest) of the %d rounds:" % a.repeat, "",
+              "| circuit | scalar / Icarus | parallel / Verilator | parallel x%d / Verilator |"
+              % a.streams, "|---|--:|--:|--:|"]
+    for c in circuits:
+        lines.append("| %s | %s | %s | %s |" % (
+            c.c, paired_ratio(c.paired("scalar", "icarus")),
+            paired_ratio(c.paired("parallel", "verilator")),
+            paired_ratio(c.paired("parallel_streams", "verilator"))))
     if a.callgrind:
         lines += ["", "callgrind instructions per vector (full run minus --tacts 1, over N - 1):",
                   "", "| circuit | scalar | parallel |", "|---|--:|--:|"]
