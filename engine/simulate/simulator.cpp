@@ -207,7 +207,8 @@ bool Simulator::clock() {
   commit(
       regs.size(), state, [reg](std::size_t i) { return reg[i]; },
       [&](std::size_t i) { return copy_of[i] != kNotCopy ? state[copy_of[i]] : next[i]; });
-  clean_ = true;
+  // Without copies nothing is marked: the settles need not look for them.
+  clean_ = other_regs_.size() != regs.size();
   return true;
 }
 
