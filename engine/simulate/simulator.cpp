@@ -5,8 +5,10 @@
 #include "engine/simulate/simulator.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "engine/compiled/eval_program.hpp"
+#include "engine/csr.hpp"
 #include "engine/heap_trim.hpp"
 
 namespace mvl {
@@ -111,18 +113,14 @@ void Simulator::mark_readers(std::size_t n, const Source& source) {
 
 void Simulator::build_readers() {
   const auto regs = net_.registers();
-  readers_begin_.assign(net_.var_count() + 1, 0);
-  auto each_copy = [&](const auto& visit) {
-    for (std::uint32_t i = 0; i < regs.size(); ++i)
-      if (copy_of_[i] != kNotCopy) visit(copy_of_[i], regs[i].index());
-    for (std::size_t k = 0; k < copy_regs_.size(); ++k)
-      visit(copy_from_[k], regs[copy_regs_[k]].index());
-  };
-  each_copy([&](std::uint32_t source, std::uint32_t) { ++readers_begin_[source + 1]; });
-  for (std::size_t v = 0; v < net_.var_count(); ++v) readers_begin_[v + 1] += readers_begin_[v];
-  readers_.resize(readers_begin_.back());
-  std::vector<std::uint32_t> at(readers_begin_.begin(), readers_begin_.end() - 1);
-  each_copy([&](std::uint32_t source, std::uint32_t r) { readers_[at[source]++] = r; });
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;  // (source, register)
+  for (std::uint32_t i = 0; i < regs.size(); ++i)
+    if (copy_of_[i] != kNotCopy) copies.emplace_back(copy_of_[i], regs[i].index());
+  for (std::size_t k = 0; k < copy_regs_.size(); ++k)
+    copies.emplace_back(copy_from_[k], regs[copy_regs_[k]].index());
+  build_csr(
+      net_.var_count(), copies, [](const auto& c) { return c.first; },
+      [](const auto& c) { return c.second; }, readers_begin_, readers_);
   read_by_copy_.assign(net_.var_count() / 64 + 1, 0);
   for (std::size_t v = 0; v < net_.var_count(); ++v)
     if (readers_begin_[v + 1] != readers_begin_[v])

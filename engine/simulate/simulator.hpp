@@ -122,7 +122,9 @@ class Simulator {
   // By variable: the copy registers that read it (built by the first clean settle, so that a
   // circuit swept densely does not pay its 4 bytes a variable).
   std::vector<std::uint32_t> readers_begin_, readers_;
-  std::vector<std::uint64_t> read_by_copy_;  // bit v: variable v has copy readers
+  // Bit v: variable v has copy readers, tested before its offsets (per tact, cachegrind, s13207:
+  // L1 misses 1,863 to 1,627).
+  std::vector<std::uint64_t> read_by_copy_;
   void build_readers();
   // Marks the copy registers that read the variables source(i), i < n.
   template <class Source>

@@ -26,6 +26,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/strong_components.hpp>
 
+#include "engine/csr.hpp"
 #include "engine/structure/component_cut.hpp"
 
 namespace mvl {
@@ -124,18 +125,16 @@ bool is_feedback_cut(const Digraph& g, const std::vector<std::uint32_t>& cut) {
     in_cut[v] = 1;
   }
   // Kahn's algorithm over the edges that survive the cut: acyclic iff every vertex gets ordered.
-  std::vector<std::uint32_t> indeg(g.vertex_count, 0), begin(g.vertex_count + 1, 0), targets;
+  std::vector<std::uint32_t> indeg(g.vertex_count, 0), begin, targets;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> kept;
   for (auto [a, b] : g.edges) {
     if (a >= g.vertex_count || b >= g.vertex_count || in_cut[a]) continue;
     kept.emplace_back(a, b);
-    ++begin[a + 1];
     ++indeg[b];
   }
-  for (std::uint32_t v = 0; v < g.vertex_count; ++v) begin[v + 1] += begin[v];
-  targets.resize(kept.size());
-  std::vector<std::uint32_t> fill(begin.begin(), begin.end() - 1);
-  for (auto [a, b] : kept) targets[fill[a]++] = b;
+  build_csr(
+      g.vertex_count, kept, [](const auto& e) { return e.first; },
+      [](const auto& e) { return e.second; }, begin, targets);
   std::vector<std::uint32_t> ready;
   for (std::uint32_t v = 0; v < g.vertex_count; ++v) {
     if (indeg[v] == 0) ready.push_back(v);

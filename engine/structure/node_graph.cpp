@@ -1,5 +1,7 @@
 #include "engine/structure/node_graph.hpp"
 
+#include "engine/csr.hpp"
+
 namespace mvl::detail {
 
 NodeGraph build_node_graph(const Network& net, const ArgFilter& keep) {
@@ -17,12 +19,10 @@ NodeGraph build_node_graph(const Network& net, const ArgFilter& keep) {
       g.edges.emplace_back(i, g.dense[a[k].index()]);
     }
   }
-  g.out_begin.assign(nodes.size() + 1, 0);
-  g.out.resize(g.edges.size());
-  for (const auto& [reader, arg] : g.edges) ++g.out_begin[arg + 1];
-  for (std::size_t i = 0; i < nodes.size(); ++i) g.out_begin[i + 1] += g.out_begin[i];
-  std::vector<std::uint32_t> fill(g.out_begin.begin(), g.out_begin.end() - 1);
-  for (const auto& [reader, arg] : g.edges) g.out[fill[arg]++] = reader;
+  // Edges are (reader, argument); out lists each argument's readers.
+  build_csr(
+      nodes.size(), g.edges, [](const auto& e) { return e.second; },
+      [](const auto& e) { return e.first; }, g.out_begin, g.out);
   return g;
 }
 
