@@ -205,8 +205,10 @@ bool Simulator::clock() {
   commit(
       regs.size(), state, [reg](std::size_t i) { return reg[i]; },
       [&](std::size_t i) { return copy_of[i] != kNotCopy ? state[copy_of[i]] : next[i]; });
-  // Without copies nothing is marked: the settles need not look for them.
+  // Without copies nothing is marked: the settles need not look for them. Marks left by a settle
+  // that became unclean since (set_register before this clock) are done with too.
   clean_ = other_regs_.size() != regs.size();
+  marked_count_ = 0;
   return true;
 }
 
