@@ -86,6 +86,32 @@ std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end
   return pending_nodes;
 }
 
+// A gate that reads a deferred follower's root (sweep_equations.hpp) reads it through the
+// chain's flip, which its own table takes in: the record holds the node, its table over
+// sum(arg_i << i), then its arguments.
+template <unsigned kArity>
+std::uint64_t truth(const std::uint32_t* rec, const std::uint32_t* const end, std::uint32_t, bool,
+                    Value* const state, std::uint32_t* const changes) {
+  std::uint64_t pending_nodes = 0;
+#pragma GCC unroll 4
+  for (; rec != end; rec += kArity + 2) {
+    const std::uint32_t* const a = rec + 2;
+    Value index = 0;
+    std::uint32_t pending = 0;
+    for (unsigned i = 0; i < kArity; ++i) {
+      index |= state[a[i]] << i;
+      pending |= changes[a[i]];
+    }
+    const Value x = (rec[1] >> index) & 1;
+    const std::uint32_t v = rec[0];
+    const auto c = static_cast<std::uint32_t>(x ^ state[v]);
+    state[v] = x;
+    changes[v] = c;
+    pending_nodes += pending;
+  }
+  return pending_nodes;
+}
+
 template <class Fold, Value kFlip>
 DenseSweep::Kernel by_arity(unsigned arity) {
   switch (arity) {
@@ -126,6 +152,9 @@ DenseSweep::Kernel by_operation(Op op, unsigned arity) {
 
 constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetric<1>, &symmetric<2>,
                                                               &symmetric<3>, &symmetric<4>};
+// Gates with flips have 2 to 4 arguments (a follower takes its flip into its operation).
+constexpr DenseSweep::Kernel kTruth[kMaxSymmetric + 1] = {nullptr, &truth<1>, &truth<2>, &truth<3>,
+                                                          &truth<4>};
 
 // A gate of n arguments joins a table run of m > n arguments with its first argument repeated
 // m - n more times, when m >= 2n - 1: the first argument then weighs w = m - n + 1 in the count
@@ -171,37 +200,44 @@ std::array<unsigned, kMaxSymmetric + 1> hosts(const std::size_t (&groups)[kMaxSy
 
 }  // namespace
 
-DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
+DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog, const SweepEquations& eq,
                        std::span<const std::uint32_t> nodes, std::span<const std::uint32_t> ranks)
-    : net_(net), prog_(prog) {
+    : net_(net), prog_(prog), eq_(eq) {
   // The table's bits leave kTableShift for the node: a wider network runs every gate by operation.
   const bool tables = net.var_count() <= kNodeMask;
-  auto arity = [&](std::size_t p) {
-    return static_cast<unsigned>(net.args(VarId(nodes[p])).size());
-  };
-  auto op = [&](std::size_t p) { return prog.op(nodes[p]); };
+  auto arity = [&](std::size_t p) { return static_cast<unsigned>(eq.args(nodes[p]).size()); };
+  auto op = [&](std::size_t p) { return eq.op(nodes[p]); };
   // Per rank: its groups (one arity and operation) of kLongGroup nodes or more keep their
   // operation's loop, which decodes no table; the shorter ones share table runs, one per arity
-  // that hosts some (hosts()), unless a run would hold a single group.
+  // that hosts some (hosts()), unless a run would hold a single group. The gates with flips come
+  // last, in truth-table runs.
   std::vector<std::uint32_t> short_at[kMaxSymmetric + 1];  // positions, by arity
+  std::vector<std::uint32_t> plain, flipped;               // positions
   for (std::size_t p = 0, end = 0; p < nodes.size(); p = end) {
     end = p;
     while (end < nodes.size() && ranks[end] == ranks[p]) ++end;
+    plain.clear();
+    flipped.clear();
+    for (std::size_t k = p; k < end; ++k)
+      (eq.flips(nodes[k]) != 0 ? flipped : plain).push_back(static_cast<std::uint32_t>(k));
     std::size_t groups[kMaxSymmetric + 1] = {}, short_nodes[kMaxSymmetric + 1] = {};
     for (auto& at : short_at) at.clear();
-    for (std::size_t g = p, g_end = p; g < end; g = g_end) {
-      const unsigned n = arity(g);
-      while (g_end < end && arity(g_end) == n && op(g_end) == op(g)) ++g_end;
-      if (tables && n != 0 && n <= kMaxSymmetric && EvalProgram::ones_table(op(g), n) &&
+    for (std::size_t g = 0, g_end = 0; g < plain.size(); g = g_end) {
+      const unsigned n = arity(plain[g]);
+      const Op group_op = op(plain[g]);
+      while (g_end < plain.size() && arity(plain[g_end]) == n && op(plain[g_end]) == group_op)
+        ++g_end;
+      if (tables && n != 0 && n <= kMaxSymmetric && EvalProgram::ones_table(group_op, n) &&
           g_end - g < kLongGroup) {
-        for (std::size_t k = g; k < g_end; ++k)
-          short_at[n].push_back(static_cast<std::uint32_t>(k));
+        short_at[n].insert(short_at[n].end(), plain.begin() + g, plain.begin() + g_end);
         ++groups[n];
         short_nodes[n] += g_end - g;
         continue;
       }
-      for (std::size_t k = g; k < g_end; ++k)
+      for (std::size_t i = g; i < g_end; ++i) {
+        const std::uint32_t k = plain[i];
         append(nodes[k], ranks[k], n == 0 ? nullptr : by_operation(op(k), n), 0, n);
+      }
     }
     const auto host = hosts(groups, short_nodes);
     std::size_t hosted[kMaxSymmetric + 1] = {};
@@ -215,6 +251,7 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
           else
             append(nodes[k], ranks[k], by_operation(op(k), n), 0, n);
       }
+    for (std::uint32_t k : flipped) append_truth(nodes[k], ranks[k], arity(k));
   }
   // Grown by doubling: up to half of each array would be room never used.
   records_.shrink_to_fit();
@@ -223,21 +260,35 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog,
 
 void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table,
                         std::uint32_t width) {
-  const auto args = net_.args(VarId(node));
   // A by-program run mixes arities: each node reads its own argument list.
-  const std::uint32_t arity = kernel == nullptr ? 0 : width;
+  open_run(rank, kernel, kernel == nullptr ? 0 : width);
+  records_.push_back(node | table);
+  if (kernel != nullptr) push_args(node, width);
+  runs_.back().end = static_cast<std::uint32_t>(records_.size());
+  ++runs_.back().nodes;
+}
+
+void DenseSweep::append_truth(std::uint32_t node, std::uint32_t rank, std::uint32_t arity) {
+  open_run(rank, kTruth[arity], arity);
+  records_.push_back(node);
+  records_.push_back(*SweepEquations::truth_table(eq_.op(node), arity, eq_.flips(node)));
+  push_args(node, arity);
+  runs_.back().end = static_cast<std::uint32_t>(records_.size());
+  ++runs_.back().nodes;
+}
+
+void DenseSweep::open_run(std::uint32_t rank, Kernel kernel, std::uint32_t arity) {
   if (runs_.empty() || runs_.back().kernel != kernel || runs_.back().arity != arity ||
       runs_.back().rank != rank) {
     const auto at = static_cast<std::uint32_t>(records_.size());
     runs_.push_back({kernel, arity, rank, at, at, 0});
   }
-  records_.push_back(node | table);
-  if (kernel != nullptr) {
-    for (VarId a : args) records_.push_back(a.index());
-    for (std::size_t k = args.size(); k < width; ++k) records_.push_back(args[0].index());
-  }
-  runs_.back().end = static_cast<std::uint32_t>(records_.size());
-  ++runs_.back().nodes;
+}
+
+void DenseSweep::push_args(std::uint32_t node, std::uint32_t width) {
+  const auto args = eq_.args(node);
+  for (VarId a : args) records_.push_back(a.index());
+  for (std::size_t k = args.size(); k < width; ++k) records_.push_back(args[0].index());
 }
 
 // Any other node: EvalProgram's own evaluation, the pending flag from its argument list.
@@ -260,11 +311,14 @@ std::vector<std::uint32_t> DenseSweep::nodes() const {
   std::vector<std::uint32_t> out;
   out.reserve(records_.size());
   for (const Run& run : runs_) {
-    // A table run's records carry the table in the node's top bits.
-    const bool table =
-        run.kernel != nullptr &&
-        std::find(std::begin(kSymmetric), std::end(kSymmetric), run.kernel) != std::end(kSymmetric);
-    const std::uint32_t step = run.kernel == nullptr ? 1 : run.arity + 1;
+    // A table run's records carry the table in the node's top bits, a truth-table run's in a
+    // word of their own.
+    auto is_in = [&](const Kernel(&kernels)[kMaxSymmetric + 1]) {
+      return run.kernel != nullptr &&
+             std::find(std::begin(kernels), std::end(kernels), run.kernel) != std::end(kernels);
+    };
+    const bool table = is_in(kSymmetric);
+    const std::uint32_t step = run.kernel == nullptr ? 1 : run.arity + (is_in(kTruth) ? 2 : 1);
     for (std::uint32_t k = run.begin; k < run.end; k += step)
       out.push_back(table ? records_[k] & kNodeMask : records_[k]);
   }

@@ -14,12 +14,15 @@
 // registers that changed to 1 for the sweep.
 //
 // The nodes come in the sweep's order (by rank, and within a rank by arity and operation); within
-// a rank their order is free, since no node reads one of its own rank.
+// a rank their order is free, since no node reads one of its own rank. Each computes what the
+// SweepEquations say: a gate that reads a deferred follower's root inverted runs in a truth-table
+// run of its arity.
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "engine/compiled/eval_program.hpp"
+#include "engine/iterate/sweep_equations.hpp"
 #include "engine/network.hpp"
 
 namespace mvl {
@@ -27,8 +30,8 @@ namespace mvl {
 class DenseSweep {
  public:
   // The nodes (VarId indices) in the sweep's order, and their ranks.
-  DenseSweep(const Network& net, const EvalProgram& prog, std::span<const std::uint32_t> nodes,
-             std::span<const std::uint32_t> ranks);
+  DenseSweep(const Network& net, const EvalProgram& prog, const SweepEquations& eq,
+             std::span<const std::uint32_t> nodes, std::span<const std::uint32_t> ranks);
 
   struct Tact {
     Value* state;  // by VarId index
@@ -62,14 +65,20 @@ class DenseSweep {
     std::uint32_t nodes;
   };
   std::uint64_t by_program(const Run& run, Tact& t) const;
-  // The node's record (its VarId index or'ed with its table, then its arguments, the first
-  // repeated up to width) at the end of the last run, or of a new one when the kernel, the width
-  // or the rank differ.
+  // The node's record (its VarId index or'ed with its table, then for a truth-table run its
+  // table, then its arguments, the first repeated up to width) at the end of the last run, or of
+  // a new one when the kernel, the width or the rank differ.
   void append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table,
               std::uint32_t width);
+  void append_truth(std::uint32_t node, std::uint32_t rank, std::uint32_t arity);
+  // The last run when it has this kernel, arity and rank, else a new one.
+  void open_run(std::uint32_t rank, Kernel kernel, std::uint32_t arity);
+  // The node's arguments, the first repeated up to width.
+  void push_args(std::uint32_t node, std::uint32_t width);
 
   const Network& net_;
   const EvalProgram& prog_;
+  const SweepEquations& eq_;
   std::vector<Run> runs_;
   std::vector<std::uint32_t> records_;
 };

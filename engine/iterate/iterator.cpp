@@ -29,6 +29,12 @@ Iterator::Iterator(Iterator&&) noexcept = default;
 
 bool Iterator::sweeps() const { return levelized_ && levelized_->sweeps(); }
 
+void Iterator::complete(State& state) const {
+  if (levelized_) levelized_->complete(state.data());
+}
+
+bool Iterator::defers() const { return levelized_ && levelized_->defers(); }
+
 std::optional<std::span<const std::uint32_t>> Iterator::changed_nodes() const {
   if (!sweeps() || levelized_->counts_written()) return std::nullopt;
   return levelized_->touched();

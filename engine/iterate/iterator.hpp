@@ -43,6 +43,11 @@ struct IterationOptions {
   std::uint32_t max_cycle = 64;       // longest cycle of states reported
   StepObserver* observer = nullptr;
   SweepForm sweep = SweepForm::adaptive;
+  // The levelized trace's sweep may leave the buffers and inverters that only Boolean gates of 1
+  // to 4 arguments read (no register, no output, no other block) unwritten
+  // (sweep_equations.hpp): after a run their values in the state are stale, and their change
+  // counts 0, until Iterator::complete. For a caller that reads the outputs and registers only.
+  bool defer_followers = false;
 };
 
 // failure: a block refused its arguments (a forbidden combination, a conflict of drivers); the
@@ -95,6 +100,11 @@ class Iterator {
   // levelized trace's sweep in its sparse form. nullopt otherwise (a dense sweep writes every
   // count instead, other traces keep no list).
   std::optional<std::span<const std::uint32_t>> changed_nodes() const;
+  // Writes the values that the last run left unwritten (IterationOptions::defer_followers) into
+  // state, a state that run gave; nothing for the other runs.
+  void complete(State& state) const;
+  // Whether runs leave some values unwritten (see complete).
+  bool defers() const;
 
  private:
   friend class IterationRun;

@@ -34,20 +34,6 @@ void set_bit(std::uint64_t* words, std::uint32_t k) {
   words[k >> 6] |= std::uint64_t{1} << (k & 63);
 }
 
-// The truth table of a binary Boolean gate of 1 to 4 arguments, bit sum(arg_i << i) its value,
-// the arguments past n repeating the first; nullopt for any other node.
-std::optional<std::uint32_t> truth_table(EvalProgram::Op op, unsigned n) {
-  if (n == 0 || n > 4) return std::nullopt;
-  const auto ones = EvalProgram::ones_table(op, n);
-  if (!ones) return std::nullopt;
-  std::uint32_t table = 0;
-  for (unsigned index = 0; index < 16; ++index) {
-    const auto k = std::popcount(index & ((1u << n) - 1));
-    table |= ((*ones >> k) & 1u) << index;
-  }
-  return table;
-}
-
 }  // namespace
 
 LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>& ranks,
@@ -100,12 +86,13 @@ void LevelizedRun::build_sweep() {
       if (net_.is_node(a) && rank_[a.index()] >= rank_[v.index()]) return;
   }
   sweep_ = true;
-  const auto nodes = net_.nodes();
-  std::vector<std::uint32_t> node_at(nodes.size(), 0);
-  for (std::size_t k = 0; k < nodes.size(); ++k) node_at[k] = nodes[k].index();
-  auto key = [&](std::uint32_t v) {
-    return std::tuple(rank_[v], net_.args(VarId(v)).size(), prog_.op(v));
-  };
+  eq_.emplace(net_, prog_, options_.defer_followers);
+  // The deferred followers have no position: neither form evaluates them.
+  std::vector<std::uint32_t> node_at;
+  node_at.reserve(net_.nodes().size() - eq_->deferred_count());
+  for (VarId v : net_.nodes())
+    if (!eq_->deferred(v.index())) node_at.push_back(v.index());
+  auto key = [&](std::uint32_t v) { return std::tuple(rank_[v], eq_->args(v).size(), eq_->op(v)); };
   std::stable_sort(node_at.begin(), node_at.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   std::vector<std::uint32_t> rank_at(node_at.size());
@@ -115,37 +102,57 @@ void LevelizedRun::build_sweep() {
   }
   sweep_nodes_ = node_at.size();
   sweep_bits_.assign(sweep_nodes_ / 64 + 1, 0);
-  dense_.emplace(net_, prog_, node_at, rank_at);
+  dense_.emplace(net_, prog_, *eq_, node_at, rank_at);
 }
 
 void LevelizedRun::build_sparse() {
   sparse_built_ = true;
+  const SweepEquations& eq = *eq_;
   // The positions are the dense form's order, which keeps each rank's nodes together as the
   // sweep needs (rank_end_); so no order by position is kept for this sweep alone.
   const std::vector<std::uint32_t> node_at = dense_->nodes();
-  std::vector<std::uint32_t> pos(net_.var_count(), 0);
+  constexpr std::uint32_t kNoPosition = ~std::uint32_t{0};
+  std::vector<std::uint32_t> pos(net_.var_count(), kNoPosition);
   for (std::uint32_t p = 0; p < node_at.size(); ++p) pos[node_at[p]] = p;
-  // In the Network's fanout order, so that its offsets index these lists too.
-  const auto offsets = net_.fanout_offsets();
-  fan_pos_.reserve(offsets.empty() ? 0 : offsets.back());
-  for (std::uint32_t v = 0; v < net_.var_count(); ++v)
-    for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
+  // The readers' positions of each variable, a deferred reader replaced by its readers' (a reader
+  // reached by two paths is listed twice, and its bit set twice).
+  // Without a deferred follower, in the Network's fanout order, so that its offsets serve.
+  const bool deferral = eq.deferred_count() != 0;
+  if (deferral) fan_begin_.assign(net_.var_count() + 1, 0);
+  std::vector<std::uint32_t> stack;
+  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
+    if (deferral) fan_begin_[v] = static_cast<std::uint32_t>(fan_pos_.size());
+    if (eq.deferred(v)) continue;
+    stack.assign(1, v);
+    while (!stack.empty()) {
+      const std::uint32_t x = stack.back();
+      stack.pop_back();
+      for (VarId f : net_.fanout(VarId(x))) {
+        if (eq.deferred(f.index()))
+          stack.push_back(f.index());
+        else
+          fan_pos_.push_back(pos[f.index()]);
+      }
+    }
+  }
+  if (deferral) fan_begin_.back() = static_cast<std::uint32_t>(fan_pos_.size());
   touched_.assign(net_.var_count(), 0);
   gates_.resize(node_at.size() + 1);  // the last one ends the lists
-  // By variable: for a follower, 2 | its flip (its value with the argument at 0); 0 otherwise.
+  // By variable: for a follower, 2 | its flip (its value with its Network argument at 0); 0
+  // otherwise. For the walk down the chains, deferred or not.
   std::vector<std::uint8_t> follows(net_.var_count(), 0);
+  for (VarId v : net_.nodes())
+    follows[v.index()] = SweepEquations::follows(prog_.op(v.index()), net_.args(v).size());
   for (std::size_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
-    const auto args = net_.args(VarId(v));
+    const auto args = eq.args(v);
     Gate& g = gates_[p];
     g.node = v;
-    const auto table = truth_table(prog_.op(v), static_cast<unsigned>(args.size()));
+    const auto table =
+        SweepEquations::truth_table(eq.op(v), static_cast<unsigned>(args.size()), eq.flips(v));
     if (!table) continue;
     g.table = *table;
     for (std::size_t i = 0; i < 4; ++i) g.arg[i] = args[i < args.size() ? i : 0].index();
-    // One argument: the table's bits 0 and 15 are the values at 0 and at 1.
-    if (args.size() == 1 && (*table & 1) != ((*table >> 15) & 1))
-      follows[v] = static_cast<std::uint8_t>(2 | (*table & 1));
   }
   std::vector<std::uint32_t> rank_index(node_at.size(), 0);
   for (std::uint32_t p = 0, k = 0; p < node_at.size(); ++p) {
@@ -153,21 +160,22 @@ void LevelizedRun::build_sparse() {
     rank_index[p] = k;
   }
   step_bits_.assign(rank_end_.size() / 64 + 1, 0);
-  // The scan evaluates the nodes that are not followers, and the followers of inputs and
-  // registers; each of them lists its followers' whole trees (flips composed down each chain), so
-  // that every follower of a node is in one list.
+  // The scan evaluates the nodes that are not followers, and the followers whose root is an input
+  // or a register; each of them lists its followers' whole trees (flips composed down each chain,
+  // through the deferred followers, which it does not list), so that every follower the sweep
+  // writes is in one list.
   std::vector<std::uint32_t> reach;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (follower, composed flip)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> walk;  // (follower, composed flip)
   for (std::uint32_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
     gates_[p].follow = static_cast<std::uint32_t>(followers_.size());
     gates_[p].reach = static_cast<std::uint32_t>(reach_pos_.size());
-    if (follows[v] != 0 && net_.is_node(net_.args(VarId(v))[0])) continue;
+    if (follows[v] != 0 && net_.is_node(eq.args(v)[0])) continue;
     reach.clear();
-    stack.assign(1, {v, 0});
-    while (!stack.empty()) {
-      const auto [x, flip] = stack.back();
-      stack.pop_back();
+    walk.assign(1, {v, 0});
+    while (!walk.empty()) {
+      const auto [x, flip] = walk.back();
+      walk.pop_back();
       for (VarId f : net_.fanout(VarId(x))) {
         const std::uint32_t q = pos[f.index()];
         if (follows[f.index()] == 0) {
@@ -175,8 +183,8 @@ void LevelizedRun::build_sparse() {
           continue;
         }
         const std::uint32_t composed = flip ^ (follows[f.index()] & 1u);
-        followers_.push_back({f.index(), rank_index[q] << 1 | composed});
-        stack.emplace_back(f.index(), composed);
+        if (q != kNoPosition) followers_.push_back({f.index(), rank_index[q] << 1 | composed});
+        walk.emplace_back(f.index(), composed);
       }
     }
     std::sort(reach.begin(), reach.end());
@@ -247,7 +255,7 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   if (changed == nullptr) {
     for (std::uint32_t p = 0; p < sweep_nodes_; ++p) set_bit(bits, p);
   } else {
-    const auto offsets = net_.fanout_offsets();
+    const std::uint32_t* const offsets = fan_begin();
     for (VarId v : *changed) {
       // A changed node (Iterator::run) need not be where its followers put it: no shortcut.
       follow &= !net_.is_node(v);
@@ -271,7 +279,7 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
   const std::uint32_t* const rank_end = rank_end_.data();
   // What a change makes pending: its readers' positions (by variable), or with the followers
   // those of the readers that are not followers, its own and its followers' (by position).
-  const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
+  const std::uint32_t* const fan_begin = this->fan_begin();
   const std::uint32_t* const pend_pos = kFollow ? reach_pos_.data() : fan_pos_.data();
   const Follower* const followers = followers_.data();
   std::uint64_t* const step_bits = step_bits_.data();

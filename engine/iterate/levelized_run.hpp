@@ -16,7 +16,9 @@
 // inverter reached by a change takes its value with it (Follower), any other node is evaluated by
 // the program. Within a rank the nodes are grouped by arity and operation, the runs of the dense
 // form (dense_sweep.hpp), which computes the same sweep without branches once a seventh of the
-// nodes are pending (on a moving average, sweep_densely()).
+// nodes are pending (on a moving average, sweep_densely()). Both forms compute the equations of
+// SweepEquations: with IterationOptions::defer_followers, the buffers and inverters that only
+// gates read have no position at all, their readers reading the roots of their chains.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -25,6 +27,7 @@
 #include "engine/compiled/eval_program.hpp"
 #include "engine/iterate/dense_sweep.hpp"
 #include "engine/iterate/iterator.hpp"
+#include "engine/iterate/sweep_equations.hpp"
 
 namespace mvl {
 
@@ -45,6 +48,11 @@ class LevelizedRun {
   bool counts_written() const { return counts_written_; }
   const EvalProgram& program() const { return prog_; }
   bool sweeps() const { return sweep_; }
+  // Writes the deferred followers' values (sweep_equations.hpp), which no run writes.
+  void complete(Value* state) const {
+    if (eq_) eq_->complete(state);
+  }
+  bool defers() const { return eq_ && eq_->deferred_count() != 0; }
 
  private:
   // One step; false when a block refused its arguments (the failure is in r, nothing committed).
@@ -117,6 +125,12 @@ class LevelizedRun {
     std::uint32_t follow = 0, reach = 0;  // into followers_, reach_pos_
   };
   std::vector<std::uint32_t> fan_pos_;
+  // With deferred followers, fan_pos_'s offsets by variable (a deferred reader replaced by its
+  // readers); else empty, and the Network's fanout offsets serve.
+  std::vector<std::uint32_t> fan_begin_;
+  const std::uint32_t* fan_begin() const {
+    return fan_begin_.empty() ? net_.fanout_offsets().data() : fan_begin_.data();
+  }
   std::vector<Gate> gates_;
   // Followers: the one-argument binary gates (buf, inv). From a solution, a follower changes
   // exactly when its argument does, to the argument's new value (xor its flip); so when a
@@ -143,6 +157,8 @@ class LevelizedRun {
   // evaluations.
   template <bool kFollow>
   std::uint64_t scan(IterationResult& r);
+  // The equations both forms compute (with the sweep only), then the dense form.
+  std::optional<SweepEquations> eq_;
   std::optional<DenseSweep> dense_;
   // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
   // 1 / kRecentWeight; a run of every equation starts it afresh.

@@ -245,7 +245,20 @@ void Simulator::set_register(VarId reg, Value v) {
   note_changed(reg);
 }
 
-void Simulator::set_trace(Trace trace) { iterator_.emplace(net_, std::move(trace), options_); }
+void Simulator::set_trace(Trace trace) {
+  end_deferral();
+  iterator_.emplace(net_, std::move(trace), options_);
+}
+
+// Another trace, or the tracker, reads every variable: the deferred followers take their values,
+// and the next run evaluates every node, since after a clock a follower of a register that
+// changed has its new value while its readers still hold what they computed from the old one
+// (the run would take them for settled).
+void Simulator::end_deferral() {
+  if (!iterator_->defers()) return;
+  complete_state();
+  fresh_ = true;
+}
 
 // Every memory's refusal is checked before any word changes; then each block writes its words and
 // gives its register's next value, all from the settled arguments.
@@ -273,6 +286,7 @@ bool Simulator::clock_memories() {
 }
 
 void Simulator::set_active_structure(bool on) {
+  if (on) end_deferral();
   active_iterator_.reset();
   active_ = on ? std::make_unique<ActiveStructureTracker>(net_) : nullptr;
 }

@@ -43,7 +43,11 @@ class Simulator {
   const IterationResult& resettle();
 
   const Network& network() const { return net_; }
+  // With IterationOptions::defer_followers, the followers the sweep defers hold stale values in
+  // the state after each settle (the outputs and the registers' arguments never do) until
+  // complete_state(), between a settle and the next clock.
   const State& state() const { return last_.state; }
+  void complete_state() { iterator_->complete(last_.state); }
   const IterationResult& last() const { return last_; }
   std::uint64_t tact() const { return tact_; }  // tacts settled so far (0-based number of the next)
   std::uint64_t evaluations() const { return evaluations_; }
@@ -66,6 +70,9 @@ class Simulator {
 
  private:
   void solve(State state);
+  // Before another iterator or the tracker reads the state: the deferred followers completed,
+  // the next run fresh (simulator.cpp says why).
+  void end_deferral();
   // Writes value_of(i) into variable id_of(i), i < n, and appends those that changed to
   // changed_.
   template <class IdOf, class ValueOf>

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <optional>
 #include <random>
 #include <string>
 #include <tuple>
@@ -95,18 +96,27 @@ Swept sweep_all(const Network& net, const DenseSweep& sweep, const std::vector<s
   return r;
 }
 
-// Every tact of one circuit, against the buckets: state, steps, evaluations and change counts.
-void expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& rng, int trial) {
+// Every tact of one circuit, against the buckets: state, steps, evaluations and change counts. The
+// forms that defer followers (sweep_equations.hpp) agree among themselves on the same, and with the
+// buckets on the state once completed. Returns the tacts at which they evaluated fewer nodes than
+// the buckets.
+int expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& rng, int trial) {
   test::SilentObserver silent;
   IterationOptions observed;
   observed.observer = &silent;
   Network net = test::parse_or_fail(bench, "bench");
   Simulator buckets(net, levelized(net), observed);
-  std::vector<Simulator> sweeps;
+  std::vector<Simulator> sweeps, deferring;
   sweeps.reserve(3);
-  for (SweepForm f : {SweepForm::sparse, SweepForm::dense, SweepForm::adaptive})
+  deferring.reserve(3);
+  for (SweepForm f : {SweepForm::sparse, SweepForm::dense, SweepForm::adaptive}) {
     sweeps.emplace_back(net, levelized(net), with_form(f));
-  ASSERT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());
+    IterationOptions defer = with_form(f);
+    defer.defer_followers = true;
+    deferring.emplace_back(net, levelized(net), defer);
+  }
+  EXPECT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());
+  int fewer = 0;
   std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
   for (int t = 0; t < 60; ++t) {
     // Busy tacts (every input drawn) and quiet ones (one input flipped), enough of them for the
@@ -117,18 +127,36 @@ void expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& r
       in[rng() % in.size()] ^= 1;
     }
     const IterationResult& want = buckets.settle(in);
-    ASSERT_EQ(want.status, IterationStatus::solved);
+    EXPECT_EQ(want.status, IterationStatus::solved);
     for (Simulator& s : sweeps) {
       const IterationResult& got = s.settle(in);
-      ASSERT_EQ(got.status, IterationStatus::solved);
-      ASSERT_EQ(got.state, want.state) << "trial " << trial << " tact " << t;
-      ASSERT_EQ(got.steps, want.steps) << "trial " << trial << " tact " << t;
-      ASSERT_EQ(got.evaluations, want.evaluations) << "trial " << trial << " tact " << t;
-      ASSERT_EQ(got.changes, want.changes) << "trial " << trial << " tact " << t;
-      ASSERT_TRUE(s.clock());
+      EXPECT_EQ(got.status, IterationStatus::solved);
+      EXPECT_EQ(got.state, want.state) << "trial " << trial << " tact " << t;
+      EXPECT_EQ(got.steps, want.steps) << "trial " << trial << " tact " << t;
+      EXPECT_EQ(got.evaluations, want.evaluations) << "trial " << trial << " tact " << t;
+      EXPECT_EQ(got.changes, want.changes) << "trial " << trial << " tact " << t;
+      EXPECT_TRUE(s.clock());
     }
-    ASSERT_TRUE(buckets.clock());
+    std::optional<IterationResult> first;
+    for (Simulator& s : deferring) {
+      const IterationResult& got = s.settle(in);
+      EXPECT_EQ(got.status, IterationStatus::solved);
+      if (!first) {
+        first = got;
+        fewer += got.evaluations < want.evaluations ? 1 : 0;
+      }
+      EXPECT_EQ(got.state, first->state) << "trial " << trial << " tact " << t;
+      EXPECT_EQ(got.steps, first->steps) << "trial " << trial << " tact " << t;
+      EXPECT_EQ(got.evaluations, first->evaluations) << "trial " << trial << " tact " << t;
+      EXPECT_EQ(got.changes, first->changes) << "trial " << trial << " tact " << t;
+      s.complete_state();
+      EXPECT_EQ(s.state(), want.state) << "deferring, trial " << trial << " tact " << t;
+      EXPECT_TRUE(s.clock());
+    }
+    EXPECT_TRUE(buckets.clock());
+    if (::testing::Test::HasFailure()) return fewer;
   }
+  return fewer;
 }
 
 TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
@@ -140,8 +168,13 @@ TEST(DenseSweep, EveryFormEqualsTheBucketsAtEveryTact) {
                                          : Shape::deep;
     const int gates = shape == Shape::wide ? 300 + static_cast<int>(rng() % 300)
                                            : 20 + static_cast<int>(rng() % 200);
-    expect_forms_agree(random_bench(rng, inputs, gates, shape), inputs, rng, trial);
-    if (HasFatalFailure()) return;
+    const int fewer =
+        expect_forms_agree(random_bench(rng, inputs, gates, shape), inputs, rng, trial);
+    if (HasFailure()) return;
+    // A chained circuit's busy tacts reach some of its many followers, most of them deferred.
+    if (shape == Shape::chained) {
+      EXPECT_GT(fewer, 0) << "trial " << trial;
+    }
   }
 }
 
@@ -158,13 +191,14 @@ TEST(DenseSweep, ShortGroupsShareATableRun) {
     text += "o = OR(a, c)\nn = NOR(b, c)\nx = XOR(a, b)\nz = NAND(o, n)\n";
     Network net = test::parse_or_fail(text, "bench");
     const EvalProgram prog(net);
+    const SweepEquations eq(net, prog, false);
     // The sweep's order: by rank, then arity, then operation.
     std::vector<std::uint32_t> nodes{net.find("i")->index()};
     for (int k = 0; k < ands; ++k) nodes.push_back(net.find("g" + std::to_string(k))->index());
     for (const char* name : {"o", "n", "x", "z"}) nodes.push_back(net.find(name)->index());
     std::vector<std::uint32_t> ranks(nodes.size(), 1);
     ranks.back() = 2;
-    const DenseSweep sweep(net, prog, nodes, ranks);
+    const DenseSweep sweep(net, prog, eq, nodes, ranks);
     // 16: 16 ands | not, or, nor, xor (table) | nand. 15: not, 15 ands, or, nor, xor | nand.
     EXPECT_EQ(sweep.runs(), ands == 16 ? 3u : 2u) << ands << " ands";
     for (Value bits = 0; bits < 8; ++bits) {
@@ -199,12 +233,13 @@ constexpr const char* kShortGroups =
 TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
   Network net = test::parse_or_fail(kShortGroups, "bench");
   const EvalProgram prog(net);
+  const SweepEquations eq(net, prog, false);
   std::vector<std::uint32_t> nodes;
   for (const char* name : {"i", "f", "x2", "n2", "x3", "o3", "a4", "e4", "z"})
     nodes.push_back(net.find(name)->index());
   std::vector<std::uint32_t> ranks(nodes.size(), 1);
   ranks.back() = 2;
-  const DenseSweep sweep(net, prog, nodes, ranks);
+  const DenseSweep sweep(net, prog, eq, nodes, ranks);
   // Rank 1: not, buff, xor2, nand2, xor3, nor3 (three arguments) | and4, xnor4. Rank 2: and.
   EXPECT_EQ(sweep.runs(), 3u);
   for (Value bits = 0; bits < 16; ++bits) {
@@ -229,13 +264,14 @@ TEST(DenseSweep, ShortGroupsJoinAWiderTableRun) {
 TEST(DenseSweep, NodesAreInTheOrderOfTheRecords) {
   Network net = test::parse_or_fail(kShortGroups, "bench");
   const EvalProgram prog(net);
+  const SweepEquations eq(net, prog, false);
   auto ids = [&](std::initializer_list<const char*> names) {
     std::vector<std::uint32_t> out;
     for (const char* name : names) out.push_back(net.find(name)->index());
     return out;
   };
   const std::vector<std::uint32_t> ranks{1, 1, 1, 1, 1, 1, 1, 1, 2};
-  const DenseSweep sweep(net, prog, ids({"x3", "o3", "a4", "e4", "i", "f", "x2", "n2", "z"}),
+  const DenseSweep sweep(net, prog, eq, ids({"x3", "o3", "a4", "e4", "i", "f", "x2", "n2", "z"}),
                          ranks);
   EXPECT_EQ(sweep.nodes(), ids({"i", "f", "x2", "n2", "x3", "o3", "a4", "e4", "z"}));
 }
@@ -249,6 +285,7 @@ TEST(DenseSweep, ManyShortGroupsKeepTheirArity) {
   text += "x = XOR(a, b, c)\nz = AND(a, b, c)\n";
   Network net = test::parse_or_fail(text, "bench");
   const EvalProgram prog(net);
+  const SweepEquations eq(net, prog, false);
   std::vector<std::uint32_t> nodes;
   nodes.reserve(18);
   for (int k = 0; k < 9; ++k) nodes.push_back(net.find("i" + std::to_string(k))->index());
@@ -256,7 +293,7 @@ TEST(DenseSweep, ManyShortGroupsKeepTheirArity) {
   nodes.push_back(net.find("x")->index());
   nodes.push_back(net.find("z")->index());
   const std::vector<std::uint32_t> ranks(nodes.size(), 1);
-  const DenseSweep sweep(net, prog, nodes, ranks);
+  const DenseSweep sweep(net, prog, eq, nodes, ranks);
   EXPECT_EQ(sweep.runs(), 2u);  // not, buff | xor, and
   for (Value bits = 0; bits < 8; ++bits) {
     const Value a = bits & 1, b = (bits >> 1) & 1, c = bits >> 2;

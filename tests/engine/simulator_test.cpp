@@ -580,5 +580,91 @@ TEST(Simulator, CopiesClockedFromWhatChangedEqualEveryRegisterClocked) {
   }
 }
 
+// With deferred followers (IterationOptions::defer_followers) the outputs and the registers are
+// exact after every settle and clock, without completing the state; completed, the state is the
+// buckets'. Through the events of the test above, a switch to the event trace (which reads every
+// variable, so the simulator completes the state first) and back, and active-structure tacts.
+TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
+  std::mt19937_64 rng(20261214);
+  test::SilentObserver silent;
+  IterationOptions observed;
+  observed.observer = &silent;
+  std::size_t deferred_seen = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const int inputs = 1 + static_cast<int>(rng() % 6);
+    const int dffs = 2 + static_cast<int>(rng() % 8);
+    const Network net =
+        bench(random_sequential_bench(rng, inputs, dffs, 10 + static_cast<int>(rng() % 40)));
+    Simulator every(net, test::levelized(net), observed);
+    std::vector<Simulator> deferring;
+    for (SweepForm form : {SweepForm::sparse, SweepForm::adaptive}) {
+      IterationOptions o;
+      o.sweep = form;
+      o.defer_followers = true;
+      deferring.emplace_back(net, test::levelized(net), o);
+    }
+    std::vector<VarId> exact(net.outputs().begin(), net.outputs().end());
+    for (VarId r : net.registers()) {
+      exact.push_back(r);
+      exact.push_back(net.args(r)[0]);
+    }
+    auto expect_exact = [&](Simulator& s, const char* when, int t) {
+      for (VarId v : exact)
+        ASSERT_EQ(s.state()[v.index()], every.state()[v.index()])
+            << net.name(v) << ", trial " << trial << ", " << when << " " << t;
+    };
+    std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
+    for (int t = 0; t < 50; ++t) {
+      if (t % 10 < 3) {
+        for (Value& v : in) v = rng() % 2;
+      } else if (t % 10 < 7) {
+        in[rng() % in.size()] ^= 1;
+      }
+      if (t == 30 || t == 40) {
+        every.set_trace(t == 30 ? Trace::event(net) : test::levelized(net));
+        for (Simulator& s : deferring)
+          s.set_trace(t == 30 ? Trace::event(net) : test::levelized(net));
+      }
+      if (t == 44 || t == 47) {
+        every.set_active_structure(t == 44);
+        for (Simulator& s : deferring) s.set_active_structure(t == 44);
+      }
+      ASSERT_EQ(every.settle(in).status, IterationStatus::solved);
+      for (Simulator& s : deferring) {
+        ASSERT_EQ(s.settle(in).status, IterationStatus::solved);
+        if (t == 23) {
+          ASSERT_EQ(s.resettle().status, IterationStatus::solved);
+        }
+        expect_exact(s, "tact", t);
+        if (t % 7 == 0) {
+          s.complete_state();
+          ASSERT_EQ(s.state(), every.state()) << "trial " << trial << " tact " << t;
+        }
+      }
+      if (t == 23) {
+        ASSERT_EQ(every.resettle().status, IterationStatus::solved);
+      }
+      if (t == 17) {
+        const VarId q = net.registers()[rng() % net.registers().size()];
+        const Value flipped = every.state()[q.index()] ^ 1;
+        every.set_register(q, flipped);
+        for (Simulator& s : deferring) s.set_register(q, flipped);
+      }
+      ASSERT_TRUE(every.clock());
+      for (Simulator& s : deferring) {
+        ASSERT_TRUE(s.clock());
+        expect_exact(s, "clock", t);
+      }
+      if (t == 37) {
+        every.reset();
+        for (Simulator& s : deferring) s.reset();
+      }
+    }
+    deferred_seen += every.evaluations() > deferring[0].evaluations() ? 1 : 0;
+  }
+  // The circuits are a third followers: most trials defer some.
+  EXPECT_GE(deferred_seen, 20u);
+}
+
 }  // namespace
 }  // namespace mvl

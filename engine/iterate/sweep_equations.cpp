@@ -1,0 +1,101 @@
+#include "engine/iterate/sweep_equations.hpp"
+
+#include <bit>
+
+namespace mvl {
+
+std::optional<std::uint32_t> SweepEquations::truth_table(Op op, unsigned n, std::uint32_t flips) {
+  if (n == 0 || n > 4) return std::nullopt;
+  const auto ones = EvalProgram::ones_table(op, n);
+  if (!ones) return std::nullopt;
+  std::uint32_t table = 0;
+  for (unsigned index = 0; index < 16; ++index) {
+    const auto k = std::popcount((index ^ flips) & ((1u << n) - 1));
+    table |= ((*ones >> k) & 1u) << index;
+  }
+  return table;
+}
+
+std::uint8_t SweepEquations::follows(Op op, std::size_t arity) {
+  const auto table = arity == 1 ? truth_table(op, 1) : std::nullopt;
+  // The table's bits 0 and 15 are the values at 0 and at 1.
+  if (!table || (*table & 1) == ((*table >> 15) & 1)) return 0;
+  return static_cast<std::uint8_t>(2 | (*table & 1));
+}
+
+SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool defer)
+    : net_(net), prog_(prog) {
+  if (!defer) return;
+  const std::size_t vars = net.var_count();
+  // By VarId index: for a follower, 2 | its flip (its value with its argument at 0); else 0.
+  std::vector<std::uint8_t> follower(vars, 0);
+  // 1: read by something the sweep cannot give a root: a register, the outputs, another block.
+  std::vector<std::uint8_t> kept(vars, 0);
+  for (VarId o : net.outputs()) kept[o.index()] = 1;
+  for (VarId r : net.registers())
+    for (VarId a : net.args(r)) kept[a.index()] = 1;
+  for (VarId v : net.nodes()) {
+    const auto args = net.args(v);
+    const auto table = truth_table(prog.op(v.index()), static_cast<unsigned>(args.size()));
+    if (!table)
+      for (VarId a : args) kept[a.index()] = 1;
+    follower[v.index()] = follows(prog.op(v.index()), args.size());
+  }
+  std::vector<std::uint64_t> bits(vars / 64 + 1, 0);
+  std::size_t count = 0;
+  for (VarId v : net.nodes())
+    if (follower[v.index()] != 0 && kept[v.index()] == 0) {
+      bits[v.index() >> 6] |= std::uint64_t{1} << (v.index() & 63);
+      ++count;
+    }
+  if (count == 0) return;
+  deferred_bits_ = std::move(bits);
+  // Up each chain of deferred followers to its root, the flips composed; each follower is
+  // resolved once, the chains above it reusing its root.
+  std::vector<std::uint32_t> root(vars, 0);
+  std::vector<std::uint8_t> flip(vars, 0), resolved(vars, 0);
+  std::vector<std::uint32_t> path;
+  deferred_.reserve(count);
+  for (VarId v : net.nodes()) {
+    if (!deferred(v.index()) || resolved[v.index()] != 0) continue;
+    path.clear();
+    std::uint32_t x = v.index();
+    while (deferred(x) && resolved[x] == 0) {
+      path.push_back(x);
+      x = net.args(VarId(x))[0].index();
+    }
+    std::uint32_t r = deferred(x) ? root[x] : x;
+    auto f = static_cast<std::uint8_t>(deferred(x) ? flip[x] : 0);
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      f ^= follower[*it] & 1;
+      root[*it] = r;
+      flip[*it] = f;
+      resolved[*it] = 1;
+    }
+  }
+  for (VarId v : net.nodes())
+    if (deferred(v.index())) deferred_.push_back({v.index(), root[v.index()], flip[v.index()]});
+  args_.assign(net.all_args().begin(), net.all_args().end());
+  ops_.assign(vars, Op::call);
+  flips_.assign(vars, 0);
+  const auto offsets = net.arg_offsets();
+  for (VarId v : net.nodes()) {
+    ops_[v.index()] = prog.op(v.index());
+    std::uint32_t mask = 0;
+    for (std::uint32_t k = offsets[v.index()]; k < offsets[v.index() + 1]; ++k) {
+      const std::uint32_t a = args_[k].index();
+      if (!deferred(a)) continue;
+      args_[k] = VarId(root[a]);
+      mask |= std::uint32_t{flip[a]} << (k - offsets[v.index()]);
+    }
+    if (mask == 0) continue;
+    // Every gate of one argument is a follower; one that is kept reads the root of a deferred
+    // one as a buffer or an inverter, whichever its value at the root's 0 says.
+    if (offsets[v.index() + 1] - offsets[v.index()] == 1)
+      ops_[v.index()] = ((follower[v.index()] ^ mask) & 1) != 0 ? Op::b_inv : Op::b_buf;
+    else
+      flips_[v.index()] = static_cast<std::uint8_t>(mask);
+  }
+}
+
+}  // namespace mvl

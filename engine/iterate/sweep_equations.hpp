@@ -1,0 +1,71 @@
+#pragma once
+// Private to engine/iterate: the equations as the levelized sweep (levelized_run.hpp) reads them.
+// Without deferral they are the Network's. With IterationOptions::defer_followers, a follower (a
+// binary gate of one argument whose value is a bijection of it: a buffer or an inverter) is
+// deferred when only binary Boolean gates of 1 to 4 arguments read it (no register, no output, no
+// other block): the sweep neither evaluates nor writes it. Each of its readers reads instead the
+// root of its chain (the first variable up the chain that is not deferred) through the chain's
+// flips composed, folded into the reader's truth table; so the sweep computes every other value
+// exactly as before, and a deferred follower's own value, its root's xor its flip, is written
+// when asked (complete()). Three fifths of the gates of the ISCAS-89 circuits are inverters,
+// nearly all of them read by gates only.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/compiled/eval_program.hpp"
+#include "engine/ids.hpp"
+#include "engine/network.hpp"
+#include "engine/value.hpp"
+
+namespace mvl {
+
+class SweepEquations {
+ public:
+  using Op = EvalProgram::Op;
+  SweepEquations(const Network& net, const EvalProgram& prog, bool defer);
+
+  // The truth table of a binary Boolean gate of 1 to 4 arguments over 4 slots, bit
+  // sum(arg_i << i) its value, the slots past n repeating the first, argument i read inverted
+  // where bit i of flips is set; nullopt for any other operation.
+  static std::optional<std::uint32_t> truth_table(Op op, unsigned n, std::uint32_t flips = 0);
+  // For a follower (a gate of one argument whose value is a bijection of it), 2 | its value with
+  // its argument at 0; else 0.
+  static std::uint8_t follows(Op op, std::size_t arity);
+
+  bool deferred(std::uint32_t v) const {
+    return !deferred_bits_.empty() && ((deferred_bits_[v >> 6] >> (v & 63)) & 1) != 0;
+  }
+  std::size_t deferred_count() const { return deferred_.size(); }
+  // What node v computes over args(v): op(v), argument i inverted where bit i of flips(v) is set.
+  // A follower whose argument is deferred takes its chain's flip into its operation (a buffer
+  // becomes an inverter), so only gates of 2 to 4 arguments have flips.
+  std::span<const VarId> args(std::uint32_t v) const {
+    const auto offsets = net_.arg_offsets();
+    const std::span<const VarId> all = args_.empty() ? net_.all_args() : args_;
+    return all.subspan(offsets[v], offsets[v + 1] - offsets[v]);
+  }
+  Op op(std::uint32_t v) const { return ops_.empty() ? prog_.op(v) : ops_[v]; }
+  std::uint32_t flips(std::uint32_t v) const { return flips_.empty() ? 0 : flips_[v]; }
+  // Writes every deferred follower's value from its root's.
+  void complete(Value* state) const {
+    for (const Deferred& d : deferred_) state[d.node] = state[d.root] ^ d.flip;
+  }
+
+ private:
+  const Network& net_;
+  const EvalProgram& prog_;
+  // Empty without a deferred follower (then the Network's arguments and the program's operations
+  // serve); else by argument slot and by VarId index.
+  std::vector<VarId> args_;
+  std::vector<Op> ops_;
+  std::vector<std::uint8_t> flips_;
+  struct Deferred {
+    std::uint32_t node, root;
+    Value flip;
+  };
+  std::vector<Deferred> deferred_;
+  std::vector<std::uint64_t> deferred_bits_;
+};
+
+}  // namespace mvl

@@ -1,0 +1,115 @@
+// The deferred followers of the levelized sweep (engine/iterate/sweep_equations.hpp), by hand:
+// which buffers and inverters are deferred and which are kept, the roots and flips their readers
+// read, a kept follower's operation turned by its chain, and the values complete() writes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "engine/compiled/eval_program.hpp"
+#include "engine/iterate/sweep_equations.hpp"
+#include "support/test_paths.hpp"
+
+namespace mvl {
+namespace {
+
+using Op = EvalProgram::Op;
+
+// n1 = NOT(g), n2 = NOT(n1), n3 = BUFF(n2): a chain off the gate g, read by z (a gate) and by the
+// kept follower k; m = NOT(a) is read by the flip-flop q, o = NOT(c) is an output, w = NOT(a) is
+// read by a gate of five arguments (no truth table), b = BUFF(c) and nb = NOT(b) a chain off an
+// input read by y.
+constexpr const char* kCircuit =
+    "INPUT(a)\nINPUT(c)\nOUTPUT(z)\nOUTPUT(o)\nOUTPUT(k)\nOUTPUT(y)\nOUTPUT(f)\n"
+    "g = AND(a, c)\nn1 = NOT(g)\nn2 = NOT(n1)\nn3 = BUFF(n2)\n"
+    "z = OR(n1, n3, c)\nk = BUFF(n1)\n"
+    "m = NOT(a)\nq = DFF(m)\no = NOT(c)\nw = NOT(a)\nf = AND(w, a, c, g, q)\n"
+    "b = BUFF(c)\nnb = NOT(b)\ny = NAND(nb, a)\n";
+
+struct Fixture {
+  Network net = test::parse_or_fail(kCircuit, "bench");
+  EvalProgram prog{net};
+  std::uint32_t id(const char* name) const { return net.find(name)->index(); }
+  std::vector<std::string> arg_names(const SweepEquations& eq, const char* name) const {
+    std::vector<std::string> out;
+    for (VarId a : eq.args(id(name))) out.emplace_back(net.name(a));
+    return out;
+  }
+};
+
+TEST(SweepEquations, DefersTheFollowersOnlyGatesRead) {
+  Fixture f;
+  const SweepEquations eq(f.net, f.prog, true);
+  for (const char* name : {"n1", "n2", "n3", "b", "nb"})
+    EXPECT_TRUE(eq.deferred(f.id(name))) << name;
+  // Read by a flip-flop, an output, a block of five arguments; and what is no follower.
+  for (const char* name : {"m", "o", "w", "k", "g", "z", "y", "f", "a", "q"})
+    EXPECT_FALSE(eq.deferred(f.id(name))) << name;
+  EXPECT_EQ(eq.deferred_count(), 5u);
+  // z = OR(n1, n3, c) reads g inverted (n1), g itself (n3 = BUFF(NOT(NOT(g)))) and c.
+  EXPECT_EQ(f.arg_names(eq, "z"), (std::vector<std::string>{"g", "g", "c"}));
+  EXPECT_EQ(eq.flips(f.id("z")), 0b001u);
+  EXPECT_EQ(eq.op(f.id("z")), Op::b_or);
+  // y = NAND(nb, a): nb = NOT(BUFF(c)), so c inverted.
+  EXPECT_EQ(f.arg_names(eq, "y"), (std::vector<std::string>{"c", "a"}));
+  EXPECT_EQ(eq.flips(f.id("y")), 0b01u);
+  // k = BUFF(n1), kept (an output), reads g: an inverter now, without a flip.
+  EXPECT_EQ(f.arg_names(eq, "k"), (std::vector<std::string>{"g"}));
+  EXPECT_EQ(eq.op(f.id("k")), Op::b_inv);
+  EXPECT_EQ(eq.flips(f.id("k")), 0u);
+  // Untouched: f reads w itself, and the kept m its input.
+  EXPECT_EQ(f.arg_names(eq, "f"), (std::vector<std::string>{"w", "a", "c", "g", "q"}));
+  EXPECT_EQ(f.arg_names(eq, "m"), (std::vector<std::string>{"a"}));
+  EXPECT_EQ(eq.op(f.id("m")), Op::b_inv);
+}
+
+TEST(SweepEquations, CompleteWritesEachDeferredFollowerFromItsRoot) {
+  Fixture f;
+  const SweepEquations eq(f.net, f.prog, true);
+  for (const Value g : {Value{0}, Value{1}}) {
+    for (const Value c : {Value{0}, Value{1}}) {
+      State s(f.net.var_count(), 7);
+      s[f.id("g")] = g;
+      s[f.id("c")] = c;
+      eq.complete(s.data());
+      EXPECT_EQ(s[f.id("n1")], g ^ 1);
+      EXPECT_EQ(s[f.id("n2")], g);
+      EXPECT_EQ(s[f.id("n3")], g);
+      EXPECT_EQ(s[f.id("b")], c);
+      EXPECT_EQ(s[f.id("nb")], c ^ 1);
+      // Nothing else is written.
+      EXPECT_EQ(s[f.id("k")], 7u);
+      EXPECT_EQ(s[f.id("m")], 7u);
+    }
+  }
+}
+
+TEST(SweepEquations, WithoutDeferralTheyAreTheNetworks) {
+  Fixture f;
+  const SweepEquations eq(f.net, f.prog, false);
+  EXPECT_EQ(eq.deferred_count(), 0u);
+  for (VarId v : f.net.nodes()) {
+    EXPECT_FALSE(eq.deferred(v.index()));
+    EXPECT_EQ(eq.op(v.index()), f.prog.op(v.index()));
+    EXPECT_EQ(eq.flips(v.index()), 0u);
+    EXPECT_TRUE(std::equal(eq.args(v.index()).begin(), eq.args(v.index()).end(),
+                           f.net.args(v).begin(), f.net.args(v).end()));
+  }
+}
+
+// Bit sum(arg_i << i) of the table of NAND(!a0, a1), at every index (the slots past the arity
+// repeat the first, so they do not count).
+TEST(SweepEquations, TruthTableTakesTheFlips) {
+  const auto t = SweepEquations::truth_table(Op::b_nand, 2, 0b01);
+  ASSERT_TRUE(t);
+  for (unsigned index = 0; index < 16; ++index) {
+    const unsigned a0 = index & 1, a1 = (index >> 1) & 1;
+    EXPECT_EQ((*t >> index) & 1, ((a0 ^ 1) & a1) ^ 1) << index;
+  }
+  EXPECT_FALSE(SweepEquations::truth_table(Op::b_and, 5));
+  EXPECT_FALSE(SweepEquations::truth_table(Op::q_and, 2));
+}
+
+}  // namespace
+}  // namespace mvl
