@@ -25,7 +25,6 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       words += w;
     }
   memory_.resize(words);
-  copy_of_.assign(net.registers().size(), kNotCopy);
   for (std::uint32_t i = 0; i < net.registers().size(); ++i) {
     const VarId r = net.registers()[i];
     if (memory_at_[i] != kNoMemory) {
@@ -43,13 +42,15 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
         copy_regs_.push_back(i);
         copy_from_.push_back(from.index());
       } else {
-        copy_of_[i] = from.index();
+        node_copies_.push_back({r.index(), from.index()});
       }
     } else {
       plain_regs_.push_back(i);
       other_regs_.push_back(i);
     }
   }
+  through_next_ = other_regs_;
+  through_next_.insert(through_next_.end(), copy_regs_.begin(), copy_regs_.end());
   changed_.resize(net.inputs().size() + net.registers().size());
   reset();
   trim_heap_after_setup(net.var_count());
@@ -101,8 +102,8 @@ void Simulator::mark_readers(std::size_t n, const Source& source) {
   const std::uint32_t* const begin = readers_begin_.data();
   const std::uint32_t* const readers = readers_.data();
   const std::uint64_t* const read = read_by_copy_.data();
-  Marked* const first = marked_.data();
-  Marked* out = first + marked_count_;
+  Copy* const first = marked_.data();
+  Copy* out = first + marked_count_;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t v = source(i);
     if ((read[v >> 6] >> (v & 63) & 1) == 0) continue;
@@ -114,8 +115,7 @@ void Simulator::mark_readers(std::size_t n, const Source& source) {
 void Simulator::build_readers() {
   const auto regs = net_.registers();
   std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;  // (source, register)
-  for (std::uint32_t i = 0; i < regs.size(); ++i)
-    if (copy_of_[i] != kNotCopy) copies.emplace_back(copy_of_[i], regs[i].index());
+  for (const Copy& c : node_copies_) copies.emplace_back(c.source, c.reg);
   for (std::size_t k = 0; k < copy_regs_.size(); ++k)
     copies.emplace_back(copy_from_[k], regs[copy_regs_[k]].index());
   build_csr(
@@ -188,7 +188,7 @@ bool Simulator::clock() {
   if (clean_) {
     // Each marked copy reads its source before any register changes.
     Value* const marked_next = marked_next_.data();
-    const Marked* const marked = marked_.data();
+    const Copy* const marked = marked_.data();
     for (std::size_t k = 0; k < marked_count_; ++k) marked_next[k] = state[marked[k].source];
     commit(
         marked_count_, state, [marked](std::size_t k) { return VarId(marked[k].reg); },
@@ -200,11 +200,15 @@ bool Simulator::clock() {
     marked_count_ = 0;
     return true;
   }
-  // A copy reads a variable that is no register, which the commit leaves as it is.
-  const std::uint32_t* const copy_of = copy_of_.data();
+  // A copy of a node or an input reads a variable that the commit leaves as it is.
+  const Copy* const copies = node_copies_.data();
   commit(
-      regs.size(), state, [reg](std::size_t i) { return reg[i]; },
-      [&](std::size_t i) { return copy_of[i] != kNotCopy ? state[copy_of[i]] : next[i]; });
+      node_copies_.size(), state, [copies](std::size_t k) { return VarId(copies[k].reg); },
+      [state, copies](std::size_t k) { return state[copies[k].source]; });
+  const std::uint32_t* const through = through_next_.data();
+  commit(
+      through_next_.size(), state, [reg, through](std::size_t k) { return reg[through[k]]; },
+      [next, through](std::size_t k) { return next[through[k]]; });
   // Without copies nothing is marked: the settles need not look for them. Marks left by a settle
   // that became unclean since (set_register before this clock) are done with too.
   clean_ = other_regs_.size() != regs.size();

@@ -103,12 +103,16 @@ class Simulator {
   // copy of another register (a binary buffer: a D flip-flop), the compiled program or the block
   // (plain), or the block asked whether it refuses its arguments (checked).
   std::vector<std::uint32_t> copy_regs_, copy_from_, plain_regs_, checked_regs_;
-  // By register ordinal: for a binary buffer of a variable that is no register, that variable,
-  // which the commit copies without a pass through next_regs_ (it does not change during the
-  // commit; per tact, callgrind: s38417 300,454 to 295,589 instructions); kNotCopy for any other
-  // register.
-  static constexpr std::uint32_t kNotCopy = UINT32_MAX;
-  std::vector<std::uint32_t> copy_of_;
+  // A binary buffer of a variable that is no register, which the commit copies without a pass
+  // through next_regs_ (it does not change during the commit), in a loop of its own (per tact,
+  // callgrind, s38417: the clock of every register 29,620 instructions before, with each register
+  // asked whether it is such a copy).
+  struct Copy {
+    std::uint32_t reg, source;  // VarId indices
+  };
+  std::vector<Copy> node_copies_;
+  // The ordinals of the registers that are no such copy: they commit next_regs_.
+  std::vector<std::uint32_t> through_next_;
   // The copies' clock from what changed. While clean_, every copy register (both kinds above)
   // holds what its source held at the last clock, except those in marked_: their source changed
   // since (an input or a register at the last clock, a node the settle changed). Then the clock
@@ -120,10 +124,7 @@ class Simulator {
   // no list of the nodes it changed: Iterator::changed_nodes) leaves it unclean until a clock of
   // every register.
   bool clean_ = false;
-  struct Marked {
-    std::uint32_t reg, source;  // VarId indices
-  };
-  std::vector<Marked> marked_;  // one entry a copy register, marked_count_ in use
+  std::vector<Copy> marked_;  // one entry a copy register, marked_count_ in use
   std::vector<Value> marked_next_;
   std::size_t marked_count_ = 0;
   // By variable: the copy registers that read it (built by the first clean settle, so that a
