@@ -114,35 +114,16 @@ void LevelizedRun::build_sparse() {
   constexpr std::uint32_t kNoPosition = ~std::uint32_t{0};
   std::vector<std::uint32_t> pos(net_.var_count(), kNoPosition);
   for (std::uint32_t p = 0; p < node_at.size(); ++p) pos[node_at[p]] = p;
-  // The readers' positions of each variable, a deferred reader replaced by its readers' (a reader
-  // reached by two paths is listed twice, and its bit set twice).
-  // Without a deferred follower, in the Network's fanout order, so that its offsets serve.
   const bool deferral = eq.deferred_count() != 0;
-  if (deferral) fan_begin_.assign(net_.var_count() + 1, 0);
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
-    if (deferral) fan_begin_[v] = static_cast<std::uint32_t>(fan_pos_.size());
-    if (eq.deferred(v)) continue;
-    stack.assign(1, v);
-    while (!stack.empty()) {
-      const std::uint32_t x = stack.back();
-      stack.pop_back();
-      for (VarId f : net_.fanout(VarId(x))) {
-        if (eq.deferred(f.index()))
-          stack.push_back(f.index());
-        else
-          fan_pos_.push_back(pos[f.index()]);
-      }
-    }
+  if (!deferral) {
+    // In the Network's fanout order, so that its offsets index these lists too.
+    const auto offsets = net_.fanout_offsets();
+    fan_pos_.reserve(offsets.empty() ? 0 : offsets.back());
+    for (std::uint32_t v = 0; v < net_.var_count(); ++v)
+      for (VarId f : net_.fanout(VarId(v))) fan_pos_.push_back(pos[f.index()]);
   }
-  if (deferral) fan_begin_.back() = static_cast<std::uint32_t>(fan_pos_.size());
   touched_.assign(net_.var_count(), 0);
   gates_.resize(node_at.size() + 1);  // the last one ends the lists
-  // By variable: for a follower, 2 | its flip (its value with its Network argument at 0); 0
-  // otherwise. For the walk down the chains, deferred or not.
-  std::vector<std::uint8_t> follows(net_.var_count(), 0);
-  for (VarId v : net_.nodes())
-    follows[v.index()] = SweepEquations::follows(prog_.op(v.index()), net_.args(v).size());
   for (std::size_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
     const auto args = eq.args(v);
@@ -154,28 +135,32 @@ void LevelizedRun::build_sparse() {
     g.table = *table;
     for (std::size_t i = 0; i < 4; ++i) g.arg[i] = args[i < args.size() ? i : 0].index();
   }
+  step_bits_.assign(rank_end_.size() / 64 + 1, 0);
+  if (deferral) return build_reach_through_deferred(pos);
   std::vector<std::uint32_t> rank_index(node_at.size(), 0);
   for (std::uint32_t p = 0, k = 0; p < node_at.size(); ++p) {
     while (rank_end_[k] <= p) ++k;
     rank_index[p] = k;
   }
-  step_bits_.assign(rank_end_.size() / 64 + 1, 0);
-  // The scan evaluates the nodes that are not followers, and the followers whose root is an input
-  // or a register; each of them lists its followers' whole trees (flips composed down each chain,
-  // through the deferred followers, which it does not list), so that every follower the sweep
-  // writes is in one list.
+  // By variable: for a follower, 2 | its flip (its value with its argument at 0); 0 otherwise.
+  std::vector<std::uint8_t> follows(net_.var_count(), 0);
+  for (VarId v : net_.nodes())
+    follows[v.index()] = SweepEquations::follows(prog_.op(v.index()), net_.args(v).size());
+  // The scan evaluates the nodes that are not followers, and the followers of inputs and
+  // registers; each of them lists its followers' whole trees (flips composed down each chain), so
+  // that every follower of a node is in one list.
   std::vector<std::uint32_t> reach;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> walk;  // (follower, composed flip)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> stack;  // (follower, composed flip)
   for (std::uint32_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
     gates_[p].follow = static_cast<std::uint32_t>(followers_.size());
     gates_[p].reach = static_cast<std::uint32_t>(reach_pos_.size());
-    if (follows[v] != 0 && net_.is_node(eq.args(v)[0])) continue;
+    if (follows[v] != 0 && net_.is_node(net_.args(VarId(v))[0])) continue;
     reach.clear();
-    walk.assign(1, {v, 0});
-    while (!walk.empty()) {
-      const auto [x, flip] = walk.back();
-      walk.pop_back();
+    stack.assign(1, {v, 0});
+    while (!stack.empty()) {
+      const auto [x, flip] = stack.back();
+      stack.pop_back();
       for (VarId f : net_.fanout(VarId(x))) {
         const std::uint32_t q = pos[f.index()];
         if (follows[f.index()] == 0) {
@@ -183,8 +168,8 @@ void LevelizedRun::build_sparse() {
           continue;
         }
         const std::uint32_t composed = flip ^ (follows[f.index()] & 1u);
-        if (q != kNoPosition) followers_.push_back({f.index(), rank_index[q] << 1 | composed});
-        walk.emplace_back(f.index(), composed);
+        followers_.push_back({f.index(), rank_index[q] << 1 | composed});
+        stack.emplace_back(f.index(), composed);
       }
     }
     std::sort(reach.begin(), reach.end());
@@ -193,6 +178,40 @@ void LevelizedRun::build_sparse() {
   }
   gates_.back().follow = static_cast<std::uint32_t>(followers_.size());
   gates_.back().reach = static_cast<std::uint32_t>(reach_pos_.size());
+}
+
+// With deferred followers the few that are kept are scanned like the other nodes, without lists
+// of followers, which would cost every change the reads of its offsets (per tact, callgrind,
+// s9234: 5 of 79 changes reached a kept follower, and the lists' offsets took 1,430
+// instructions). Each variable's readers, a deferred reader replaced by its own readers, are
+// listed by position (at the Gate's offsets, read with it), then those of the inputs and
+// registers; fan_range_ gives every variable's list.
+void LevelizedRun::build_reach_through_deferred(const std::vector<std::uint32_t>& pos) {
+  const SweepEquations& eq = *eq_;
+  fan_range_.assign(net_.var_count(), {0, 0});
+  std::vector<std::uint32_t> chains;
+  auto list = [&](std::uint32_t v) {
+    const auto begin = static_cast<std::uint32_t>(reach_pos_.size());
+    chains.assign(1, v);
+    while (!chains.empty()) {
+      const std::uint32_t x = chains.back();
+      chains.pop_back();
+      for (VarId f : net_.fanout(VarId(x))) {
+        if (eq.deferred(f.index()))
+          chains.push_back(f.index());
+        else
+          reach_pos_.push_back(pos[f.index()]);
+      }
+    }
+    fan_range_[v] = {begin, static_cast<std::uint32_t>(reach_pos_.size())};
+  };
+  for (std::uint32_t p = 0; p + 1 < gates_.size(); ++p) {
+    gates_[p].reach = static_cast<std::uint32_t>(reach_pos_.size());
+    list(gates_[p].node);
+  }
+  gates_.back().reach = static_cast<std::uint32_t>(reach_pos_.size());
+  for (VarId v : net_.inputs()) list(v.index());
+  for (VarId v : net_.registers()) list(v.index());
 }
 
 // A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), a follower
@@ -254,8 +273,12 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   bool follow = changed != nullptr;
   if (changed == nullptr) {
     for (std::uint32_t p = 0; p < sweep_nodes_; ++p) set_bit(bits, p);
+  } else if (!fan_range_.empty()) {
+    for (VarId v : *changed)
+      for (std::uint32_t k = fan_range_[v.index()].begin; k < fan_range_[v.index()].end; ++k)
+        set_bit(bits, reach_pos_[k]);
   } else {
-    const std::uint32_t* const offsets = fan_begin();
+    const auto offsets = net_.fanout_offsets();
     for (VarId v : *changed) {
       // A changed node (Iterator::run) need not be where its followers put it: no shortcut.
       follow &= !net_.is_node(v);
@@ -263,10 +286,13 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
         set_bit(bits, fan_pos_[k]);
     }
   }
-  note_evaluations(follow ? scan<true>(r) : scan<false>(r), changed == nullptr);
+  const std::uint64_t evaluations = !fan_range_.empty() ? scan<true, false>(r)
+                                    : follow            ? scan<true, true>(r)
+                                                        : scan<false, false>(r);
+  note_evaluations(evaluations, changed == nullptr);
 }
 
-template <bool kFollow>
+template <bool kByPosition, bool kFollowers>
 std::uint64_t LevelizedRun::scan(IterationResult& r) {
   // Everything the loop reads is hoisted into locals: the stores into the state would otherwise
   // make the compiler reload each vector's data pointer per event.
@@ -279,8 +305,8 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
   const std::uint32_t* const rank_end = rank_end_.data();
   // What a change makes pending: its readers' positions (by variable), or with the followers
   // those of the readers that are not followers, its own and its followers' (by position).
-  const std::uint32_t* const fan_begin = this->fan_begin();
-  const std::uint32_t* const pend_pos = kFollow ? reach_pos_.data() : fan_pos_.data();
+  const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
+  const std::uint32_t* const pend_pos = kByPosition ? reach_pos_.data() : fan_pos_.data();
   const Follower* const followers = followers_.data();
   std::uint64_t* const step_bits = step_bits_.data();
   std::size_t touched = touched_count_;
@@ -317,7 +343,7 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
       // A node changes at most once in a sweep, and every count starts at zero.
       changes[v] = 1;
       touched_at[touched++] = v;
-      if constexpr (kFollow) {
+      if constexpr (kFollowers) {
         // Each follower is evaluated here, once: its argument changed only now.
         const Follower* e = followers + g.follow;
         const Follower* const e_end = followers + gates[p + 1].follow;
@@ -333,8 +359,9 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
           set_bit(step_bits, e->rank_flip >> 1);
         }
       }
-      const std::uint32_t* f = pend_pos + (kFollow ? g.reach : fan_begin[v]);
-      const std::uint32_t* const end = pend_pos + (kFollow ? gates[p + 1].reach : fan_begin[v + 1]);
+      const std::uint32_t* f = pend_pos + (kByPosition ? g.reach : fan_begin[v]);
+      const std::uint32_t* const end =
+          pend_pos + (kByPosition ? gates[p + 1].reach : fan_begin[v + 1]);
       for (; f != end; ++f) set_bit(bits, *f);
       // Readers in this word join the scan at once; later words are read when reached.
       word |= bits[w];

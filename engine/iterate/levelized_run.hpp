@@ -125,12 +125,6 @@ class LevelizedRun {
     std::uint32_t follow = 0, reach = 0;  // into followers_, reach_pos_
   };
   std::vector<std::uint32_t> fan_pos_;
-  // With deferred followers, fan_pos_'s offsets by variable (a deferred reader replaced by its
-  // readers); else empty, and the Network's fanout offsets serve.
-  std::vector<std::uint32_t> fan_begin_;
-  const std::uint32_t* fan_begin() const {
-    return fan_begin_.empty() ? net_.fanout_offsets().data() : fan_begin_.data();
-  }
   std::vector<Gate> gates_;
   // Followers: the one-argument binary gates (buf, inv). From a solution, a follower changes
   // exactly when its argument does, to the argument's new value (xor its flip); so when a
@@ -152,10 +146,18 @@ class LevelizedRun {
   std::vector<std::uint64_t> step_bits_;
   bool sparse_built_ = false;
   void build_sparse();
-  // The scan of the sparse sweep, the pending bits set; kFollow: the start solved the system (a
-  // run of changed inputs and registers), so a change reaches its followers at once. Returns its
-  // evaluations.
-  template <bool kFollow>
+  // With deferred followers, by variable: its readers in reach_pos_ (build_reach_through_deferred);
+  // empty otherwise.
+  struct FanRange {
+    std::uint32_t begin = 0, end = 0;
+  };
+  std::vector<FanRange> fan_range_;
+  void build_reach_through_deferred(const std::vector<std::uint32_t>& pos);
+  // The scan of the sparse sweep, the pending bits set. kByPosition: what a change makes pending
+  // is at the Gate's offsets into reach_pos_ (else by variable in fan_pos_); kFollowers: the start
+  // solved the system (a run of changed inputs and registers) and there are lists of followers,
+  // so a change reaches its followers at once. Returns its evaluations.
+  template <bool kByPosition, bool kFollowers>
   std::uint64_t scan(IterationResult& r);
   // The equations both forms compute (with the sweep only), then the dense form.
   std::optional<SweepEquations> eq_;
