@@ -35,6 +35,13 @@ void Iterator::complete(State& state) const {
 
 bool Iterator::defers() const { return levelized_ && levelized_->defers(); }
 
+std::optional<std::pair<VarId, Value>> Iterator::deferred_root(VarId v) const {
+  if (!levelized_) return std::nullopt;
+  const auto r = levelized_->deferred_root(v.index());
+  if (!r) return std::nullopt;
+  return std::pair(r->root, r->flip);
+}
+
 std::optional<std::span<const std::uint32_t>> Iterator::changed_nodes() const {
   if (!sweeps() || levelized_->counts_written()) return std::nullopt;
   return levelized_->touched();

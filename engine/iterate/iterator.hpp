@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/ids.hpp"
@@ -105,6 +106,9 @@ class Iterator {
   void complete(State& state) const;
   // Whether runs leave some values unwritten (see complete).
   bool defers() const;
+  // For a variable that runs leave unwritten: the variable it equals after every run, and the flip
+  // (its value is that variable's xor the flip); nullopt for any other variable.
+  std::optional<std::pair<VarId, Value>> deferred_root(VarId v) const;
 
  private:
   friend class IterationRun;

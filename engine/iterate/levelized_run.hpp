@@ -53,6 +53,9 @@ class LevelizedRun {
     if (eq_) eq_->complete(state);
   }
   bool defers() const { return eq_ && eq_->deferred_count() != 0; }
+  std::optional<SweepEquations::Root> deferred_root(std::uint32_t v) const {
+    return eq_ ? eq_->root(v) : std::nullopt;
+  }
 
  private:
   // One step; false when a block refused its arguments (the failure is in r, nothing committed).

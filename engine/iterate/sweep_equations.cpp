@@ -1,5 +1,6 @@
 #include "engine/iterate/sweep_equations.hpp"
 
+#include <algorithm>
 #include <bit>
 
 namespace mvl {
@@ -32,8 +33,14 @@ SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool
   // 1: read by something the sweep cannot give a root: a register, the outputs, another block.
   std::vector<std::uint8_t> kept(vars, 0);
   for (VarId o : net.outputs()) kept[o.index()] = 1;
-  for (VarId r : net.registers())
-    for (VarId a : net.args(r)) kept[a.index()] = 1;
+  for (VarId r : net.registers()) {
+    const BoolForm form = net.block(r).bool_form();
+    const bool copies = form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
+                        net.args(r).size() == 1 && !net.may_fail(r) &&
+                        net.block(r).memory_words() == 0;
+    if (!copies)
+      for (VarId a : net.args(r)) kept[a.index()] = 1;
+  }
   for (VarId v : net.nodes()) {
     const auto args = net.args(v);
     const auto table = truth_table(prog.op(v.index()), static_cast<unsigned>(args.size()));
@@ -75,6 +82,8 @@ SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool
   }
   for (VarId v : net.nodes())
     if (deferred(v.index())) deferred_.push_back({v.index(), root[v.index()], flip[v.index()]});
+  std::sort(deferred_.begin(), deferred_.end(),
+            [](const Deferred& a, const Deferred& b) { return a.node < b.node; });
   args_.assign(net.all_args().begin(), net.all_args().end());
   ops_.assign(vars, Op::call);
   flips_.assign(vars, 0);
@@ -96,6 +105,13 @@ SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool
     else
       flips_[v.index()] = static_cast<std::uint8_t>(mask);
   }
+}
+
+std::optional<SweepEquations::Root> SweepEquations::root(std::uint32_t v) const {
+  if (!deferred(v)) return std::nullopt;
+  const auto it = std::lower_bound(deferred_.begin(), deferred_.end(), v,
+                                   [](const Deferred& d, std::uint32_t x) { return d.node < x; });
+  return Root{VarId(it->root), it->flip};
 }
 
 }  // namespace mvl

@@ -7,9 +7,12 @@
 // root of its chain (the first variable up the chain that is not deferred) through the chain's
 // flips composed, folded into the reader's truth table; so the sweep computes every other value
 // exactly as before, and a deferred follower's own value, its root's xor its flip, is written
-// when asked (complete()). Three fifths of the gates of the ISCAS-89 circuits are inverters,
-// nearly all of them read by gates only.
+// when asked (complete()). A register that copies its argument (a binary buffer of one argument
+// that cannot refuse it and has no memory: the Simulator's D flip-flop) reads it as root(), so it
+// does not keep it either. Three fifths of the gates of the ISCAS-89 circuits are inverters,
+// nearly all of them read by gates and flip-flops only.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -47,6 +50,13 @@ class SweepEquations {
   }
   Op op(std::uint32_t v) const { return ops_.empty() ? prog_.op(v) : ops_[v]; }
   std::uint32_t flips(std::uint32_t v) const { return flips_.empty() ? 0 : flips_[v]; }
+  // A deferred follower's root and flip (its value is the root's xor the flip); nullopt for any
+  // other variable.
+  struct Root {
+    VarId root;
+    Value flip;
+  };
+  std::optional<Root> root(std::uint32_t v) const;
   // Writes every deferred follower's value from its root's.
   void complete(Value* state) const {
     for (const Deferred& d : deferred_) state[d.node] = state[d.root] ^ d.flip;

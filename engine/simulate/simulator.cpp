@@ -37,12 +37,19 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       other_regs_.push_back(i);
     } else if (form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
                net.args(r).size() == 1) {
-      const VarId from = net.args(r)[0];
+      VarId from = net.args(r)[0];
+      std::uint32_t flip = 0;
+      // A deferred follower (IterationOptions::defer_followers) is read through its root, which
+      // may be a register.
+      if (const auto root = iterator_->deferred_root(from)) {
+        from = root->first;
+        flip = static_cast<std::uint32_t>(root->second);
+      }
       if (net.is_register(from)) {
         copy_regs_.push_back(i);
-        copy_from_.push_back(from.index());
+        copy_from_.push_back(from.index() | flip << 31);
       } else {
-        node_copies_.push_back({r.index(), from.index()});
+        node_copies_.push_back({r.index(), from.index(), flip});
       }
     } else {
       plain_regs_.push_back(i);
@@ -107,17 +114,20 @@ void Simulator::mark_readers(std::size_t n, const Source& source) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t v = source(i);
     if ((read[v >> 6] >> (v & 63) & 1) == 0) continue;
-    for (std::uint32_t k = begin[v], end = begin[v + 1]; k < end; ++k) *out++ = {readers[k], v};
+    for (std::uint32_t k = begin[v], end = begin[v + 1]; k < end; ++k)
+      *out++ = {readers[k] & ~kFlipBit, v, readers[k] >> 31};
   }
   marked_count_ = static_cast<std::size_t>(out - first);
 }
 
 void Simulator::build_readers() {
   const auto regs = net_.registers();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;  // (source, register)
-  for (const Copy& c : node_copies_) copies.emplace_back(c.source, c.reg);
+  // (source, register | flip << 31)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> copies;
+  for (const Copy& c : node_copies_) copies.emplace_back(c.source, c.reg | c.flip << 31);
   for (std::size_t k = 0; k < copy_regs_.size(); ++k)
-    copies.emplace_back(copy_from_[k], regs[copy_regs_[k]].index());
+    copies.emplace_back(copy_from_[k] & ~kFlipBit,
+                        regs[copy_regs_[k]].index() | (copy_from_[k] & kFlipBit));
   build_csr(
       net_.var_count(), copies, [](const auto& c) { return c.first; },
       [](const auto& c) { return c.second; }, readers_begin_, readers_);
@@ -129,7 +139,12 @@ void Simulator::build_readers() {
   marked_next_.resize(readers_.size());
 }
 
+Value Simulator::own_source(std::uint32_t reg) const {
+  return last_.state[net_.args(VarId(reg))[0].index()];
+}
+
 void Simulator::solve(State state) {
+  roots_edited_ = false;
   Iterator& it = active_iterator_ ? *active_iterator_ : *iterator_;
   // rerun reuses last_'s buffers: a tact allocates nothing and touches only what changed.
   last_.state = std::move(state);
@@ -164,7 +179,9 @@ bool Simulator::clock() {
   Value* const next = next_regs_.data();
   if (!clean_)
     for (std::size_t k = 0; k < copy_regs_.size(); ++k)
-      next[copy_regs_[k]] = last_.state[copy_from_[k]];
+      next[copy_regs_[k]] = roots_edited_
+                                ? own_source(regs[copy_regs_[k]].index())
+                                : last_.state[copy_from_[k] & ~kFlipBit] ^ (copy_from_[k] >> 31);
   if (program != nullptr) {
     const Value* const state = last_.state.data();
     Value* const scratch = scratch_.data();
@@ -189,7 +206,8 @@ bool Simulator::clock() {
     // Each marked copy reads its source before any register changes.
     Value* const marked_next = marked_next_.data();
     const Copy* const marked = marked_.data();
-    for (std::size_t k = 0; k < marked_count_; ++k) marked_next[k] = state[marked[k].source];
+    for (std::size_t k = 0; k < marked_count_; ++k)
+      marked_next[k] = state[marked[k].source] ^ marked[k].flip;
     commit(
         marked_count_, state, [marked](std::size_t k) { return VarId(marked[k].reg); },
         [marked_next](std::size_t k) { return marked_next[k]; });
@@ -202,9 +220,15 @@ bool Simulator::clock() {
   }
   // A copy of a node or an input reads a variable that the commit leaves as it is.
   const Copy* const copies = node_copies_.data();
-  commit(
-      node_copies_.size(), state, [copies](std::size_t k) { return VarId(copies[k].reg); },
-      [state, copies](std::size_t k) { return state[copies[k].source]; });
+  if (roots_edited_)
+    commit(
+        node_copies_.size(), state, [copies](std::size_t k) { return VarId(copies[k].reg); },
+        [this, copies](std::size_t k) { return own_source(copies[k].reg); });
+  else
+    commit(
+        node_copies_.size(), state, [copies](std::size_t k) { return VarId(copies[k].reg); },
+        [state, copies](std::size_t k) { return state[copies[k].source] ^ copies[k].flip; });
+  roots_edited_ = false;
   const std::uint32_t* const through = through_next_.data();
   commit(
       through_next_.size(), state, [reg, through](std::size_t k) { return reg[through[k]]; },
@@ -244,6 +268,12 @@ void Simulator::note_changed(VarId v) {
 void Simulator::set_register(VarId reg, Value v) {
   Value& slot = last_.state[reg.index()];
   if (slot == v) return;
+  // The root of a deferred follower that a copy reads may be this register: until the next
+  // settle the copies read their own sources, completed now from the settled roots.
+  if (iterator_->defers() && !roots_edited_) {
+    complete_state();
+    roots_edited_ = true;
+  }
   slot = v;
   clean_ = false;
   note_changed(reg);

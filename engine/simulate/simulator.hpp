@@ -44,8 +44,9 @@ class Simulator {
 
   const Network& network() const { return net_; }
   // With IterationOptions::defer_followers, the followers the sweep defers hold stale values in
-  // the state after each settle (the outputs and the registers' arguments never do) until
-  // complete_state(), between a settle and the next clock.
+  // the state after each settle (the outputs never do, nor the arguments of the registers other
+  // than D flip-flops, which read a deferred follower through its root) until complete_state(),
+  // between a settle and the next clock.
   const State& state() const { return last_.state; }
   void complete_state() { iterator_->complete(last_.state); }
   const IterationResult& last() const { return last_; }
@@ -100,17 +101,25 @@ class Simulator {
   std::vector<Value> memory_;
   std::vector<std::size_t> memory_at_;
   // The ordinals of the registers without memory, by how clock() computes their next value: a
-  // copy of another register (a binary buffer: a D flip-flop), the compiled program or the block
-  // (plain), or the block asked whether it refuses its arguments (checked).
+  // copy of another register (a binary buffer: a D flip-flop; copy_from_ has the source's VarId
+  // index, kFlipBit set when it is read inverted through a deferred follower), the compiled
+  // program or the block (plain), or the block asked whether it refuses its arguments (checked).
   std::vector<std::uint32_t> copy_regs_, copy_from_, plain_regs_, checked_regs_;
   // A binary buffer of a variable that is no register, which the commit copies without a pass
   // through next_regs_ (it does not change during the commit), in a loop of its own (per tact,
   // callgrind, s38417: the clock of every register 29,620 instructions before, with each register
   // asked whether it is such a copy).
+  // The register's value is the source's xor flip: a deferred follower is read through its root
+  // (Iterator::deferred_root).
   struct Copy {
     std::uint32_t reg, source;  // VarId indices
+    std::uint32_t flip;
   };
   std::vector<Copy> node_copies_;
+  // set_register since the last settle, with deferred followers: the copies read their own
+  // sources (completed by set_register) instead of the roots. own_source: a copy's source value.
+  bool roots_edited_ = false;
+  Value own_source(std::uint32_t reg) const;
   // The ordinals of the registers that are no such copy: they commit next_regs_.
   std::vector<std::uint32_t> through_next_;
   // The copies' clock from what changed. While clean_, every copy register (both kinds above)
@@ -127,9 +136,10 @@ class Simulator {
   std::vector<Copy> marked_;  // one entry a copy register, marked_count_ in use
   std::vector<Value> marked_next_;
   std::size_t marked_count_ = 0;
-  // By variable: the copy registers that read it (built by the first clean settle, so that a
-  // circuit swept densely does not pay its 4 bytes a variable).
+  // By variable: the copy registers that read it, each with its flip in the top bit (built by the
+  // first clean settle, so that a circuit swept densely does not pay its 4 bytes a variable).
   std::vector<std::uint32_t> readers_begin_, readers_;
+  static constexpr std::uint32_t kFlipBit = std::uint32_t{1} << 31;
   // Bit v: variable v has copy readers, tested before its offsets (per tact, cachegrind, s13207:
   // L1 misses 1,863 to 1,627).
   std::vector<std::uint64_t> read_by_copy_;

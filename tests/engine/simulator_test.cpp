@@ -581,9 +581,10 @@ TEST(Simulator, CopiesClockedFromWhatChangedEqualEveryRegisterClocked) {
 }
 
 // With deferred followers (IterationOptions::defer_followers) the outputs and the registers are
-// exact after every settle and clock, without completing the state; completed, the state is the
-// buckets'. Through the events of the test above, a switch to the event trace (which reads every
-// variable, so the simulator completes the state first) and back, and active-structure tacts.
+// exact after every settle and clock, without completing the state (the flip-flops reading
+// deferred followers through their roots); completed, the state is the buckets'. Through the events
+// of the test above, a switch to the event trace (which reads every variable, so the simulator
+// completes the state first) and back, and active-structure tacts.
 TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
   std::mt19937_64 rng(20261214);
   test::SilentObserver silent;
@@ -603,11 +604,9 @@ TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
       o.defer_followers = true;
       deferring.emplace_back(net, test::levelized(net), o);
     }
+    // The flip-flops read a deferred follower through its root: their arguments may be stale.
     std::vector<VarId> exact(net.outputs().begin(), net.outputs().end());
-    for (VarId r : net.registers()) {
-      exact.push_back(r);
-      exact.push_back(net.args(r)[0]);
-    }
+    exact.insert(exact.end(), net.registers().begin(), net.registers().end());
     auto expect_exact = [&](Simulator& s, const char* when, int t) {
       for (VarId v : exact)
         ASSERT_EQ(s.state()[v.index()], every.state()[v.index()])

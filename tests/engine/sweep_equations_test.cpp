@@ -17,9 +17,9 @@ namespace {
 using Op = EvalProgram::Op;
 
 // n1 = NOT(g), n2 = NOT(n1), n3 = BUFF(n2): a chain off the gate g, read by z (a gate) and by the
-// kept follower k; m = NOT(a) is read by the flip-flop q, o = NOT(c) is an output, w = NOT(a) is
-// read by a gate of five arguments (no truth table), b = BUFF(c) and nb = NOT(b) a chain off an
-// input read by y.
+// kept follower k; m = NOT(a) is read by the flip-flop q (which reads it through its root), o =
+// NOT(c) is an output, w = NOT(a) is read by a gate of five arguments (no truth table), b = BUFF(c)
+// and nb = NOT(b) a chain off an input read by y.
 constexpr const char* kCircuit =
     "INPUT(a)\nINPUT(c)\nOUTPUT(z)\nOUTPUT(o)\nOUTPUT(k)\nOUTPUT(y)\nOUTPUT(f)\n"
     "g = AND(a, c)\nn1 = NOT(g)\nn2 = NOT(n1)\nn3 = BUFF(n2)\n"
@@ -41,12 +41,20 @@ struct Fixture {
 TEST(SweepEquations, DefersTheFollowersOnlyGatesRead) {
   Fixture f;
   const SweepEquations eq(f.net, f.prog, true);
-  for (const char* name : {"n1", "n2", "n3", "b", "nb"})
+  for (const char* name : {"n1", "n2", "n3", "b", "nb", "m"})
     EXPECT_TRUE(eq.deferred(f.id(name))) << name;
-  // Read by a flip-flop, an output, a block of five arguments; and what is no follower.
-  for (const char* name : {"m", "o", "w", "k", "g", "z", "y", "f", "a", "q"})
+  // An output, read by a block of five arguments, an output again; and what is no follower.
+  for (const char* name : {"o", "w", "k", "g", "z", "y", "f", "a", "q"})
     EXPECT_FALSE(eq.deferred(f.id(name))) << name;
-  EXPECT_EQ(eq.deferred_count(), 5u);
+  EXPECT_EQ(eq.deferred_count(), 6u);
+  // The flip-flop reads m as a inverted; n3 is g itself.
+  ASSERT_TRUE(eq.root(f.id("m")));
+  EXPECT_EQ(eq.root(f.id("m"))->root.index(), f.id("a"));
+  EXPECT_EQ(eq.root(f.id("m"))->flip, 1u);
+  ASSERT_TRUE(eq.root(f.id("n3")));
+  EXPECT_EQ(eq.root(f.id("n3"))->root.index(), f.id("g"));
+  EXPECT_EQ(eq.root(f.id("n3"))->flip, 0u);
+  EXPECT_FALSE(eq.root(f.id("k")));
   // z = OR(n1, n3, c) reads g inverted (n1), g itself (n3 = BUFF(NOT(NOT(g)))) and c.
   EXPECT_EQ(f.arg_names(eq, "z"), (std::vector<std::string>{"g", "g", "c"}));
   EXPECT_EQ(eq.flips(f.id("z")), 0b001u);
@@ -58,7 +66,7 @@ TEST(SweepEquations, DefersTheFollowersOnlyGatesRead) {
   EXPECT_EQ(f.arg_names(eq, "k"), (std::vector<std::string>{"g"}));
   EXPECT_EQ(eq.op(f.id("k")), Op::b_inv);
   EXPECT_EQ(eq.flips(f.id("k")), 0u);
-  // Untouched: f reads w itself, and the kept m its input.
+  // Untouched: f reads w itself, and m its input.
   EXPECT_EQ(f.arg_names(eq, "f"), (std::vector<std::string>{"w", "a", "c", "g", "q"}));
   EXPECT_EQ(f.arg_names(eq, "m"), (std::vector<std::string>{"a"}));
   EXPECT_EQ(eq.op(f.id("m")), Op::b_inv);
@@ -80,9 +88,20 @@ TEST(SweepEquations, CompleteWritesEachDeferredFollowerFromItsRoot) {
       EXPECT_EQ(s[f.id("nb")], c ^ 1);
       // Nothing else is written.
       EXPECT_EQ(s[f.id("k")], 7u);
-      EXPECT_EQ(s[f.id("m")], 7u);
+      EXPECT_EQ(s[f.id("o")], 7u);
     }
   }
+}
+
+// A register that does more than copy its argument reads it as the Network has it: kept.
+TEST(SweepEquations, OnlyACopyRegisterReadsThroughARoot) {
+  const Network net = test::parse_or_fail(
+      "input a, c\nnode n = not(a)\nnode k = not(c)\nnode z = and(n, k)\n"
+      "register q = buf(n)\nregister p = and(k, a)\noutput z\n");
+  const EvalProgram prog(net);
+  const SweepEquations eq(net, prog, true);
+  EXPECT_TRUE(eq.deferred(net.find("n")->index()));
+  EXPECT_FALSE(eq.deferred(net.find("k")->index()));
 }
 
 TEST(SweepEquations, WithoutDeferralTheyAreTheNetworks) {
