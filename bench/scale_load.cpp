@@ -114,7 +114,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s", diags.to_string().c_str());
       return 1;
     }
-    mvl::Simulator sim(*net, std::move(*trace));
+    mvl::IterationOptions options;
+    options.defer_followers = true;  // as mvlsim run has it
+    mvl::Simulator sim(*net, std::move(*trace), options);
     scalar_setup_s = now() - t0;
     t0 = now();
     for (std::size_t t = 0; t < scalar_vectors; ++t) {

@@ -87,23 +87,28 @@ std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end
 }
 
 // A gate that reads a deferred follower's root (sweep_equations.hpp) reads it through the
-// chain's flip, which its own table takes in: the record holds the node, its table over
-// sum(arg_i << i), then its arguments.
-template <unsigned kArity>
+// chain's flip, which its own table takes in, over sum(arg_i << i): the record holds the node
+// (kPacked: with the table in its top bits, as for the symmetric tables above; else the table in
+// the next word), then its arguments. A table of two arguments fits in the top bits: the records
+// of a deferral are then no longer than those without (seq netlist of 10^6 gates, make
+// bench-scale's: 100.5 bytes a gate with the table in a word of its own).
+template <unsigned kArity, bool kPacked>
 std::uint64_t truth(const std::uint32_t* rec, const std::uint32_t* const end, std::uint32_t, bool,
                     Value* const state, std::uint32_t* const changes) {
+  constexpr unsigned kHead = kPacked ? 1 : 2;
   std::uint64_t pending_nodes = 0;
 #pragma GCC unroll 4
-  for (; rec != end; rec += kArity + 2) {
-    const std::uint32_t* const a = rec + 2;
+  for (; rec != end; rec += kArity + kHead) {
+    const std::uint32_t* const a = rec + kHead;
     Value index = 0;
     std::uint32_t pending = 0;
     for (unsigned i = 0; i < kArity; ++i) {
       index |= state[a[i]] << i;
       pending |= changes[a[i]];
     }
-    const Value x = (rec[1] >> index) & 1;
-    const std::uint32_t v = rec[0];
+    const std::uint32_t table = kPacked ? rec[0] >> kTableShift : rec[1];
+    const Value x = (table >> index) & 1;
+    const std::uint32_t v = kPacked ? rec[0] & kNodeMask : rec[0];
     const auto c = static_cast<std::uint32_t>(x ^ state[v]);
     state[v] = x;
     changes[v] = c;
@@ -152,9 +157,13 @@ DenseSweep::Kernel by_operation(Op op, unsigned arity) {
 
 constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetric<1>, &symmetric<2>,
                                                               &symmetric<3>, &symmetric<4>};
-// Gates with flips have 2 to 4 arguments (a follower takes its flip into its operation).
-constexpr DenseSweep::Kernel kTruth[kMaxSymmetric + 1] = {nullptr, &truth<1>, &truth<2>, &truth<3>,
-                                                          &truth<4>};
+// Gates with flips have 2 to 4 arguments (a follower takes its flip into its operation); a
+// table of 2 arguments (4 bits) fits in the kMaxSymmetric + 1 bits above kTableShift.
+constexpr DenseSweep::Kernel kTruth[kMaxSymmetric + 1] = {nullptr, nullptr, &truth<2, false>,
+                                                          &truth<3, false>, &truth<4, false>};
+constexpr unsigned kMaxPacked = 2;
+constexpr DenseSweep::Kernel kTruthPacked[kMaxSymmetric + 1] = {nullptr, nullptr, &truth<2, true>,
+                                                                nullptr, nullptr};
 
 // A gate of n arguments joins a table run of m > n arguments with its first argument repeated
 // m - n more times, when m >= 2n - 1: the first argument then weighs w = m - n + 1 in the count
@@ -205,7 +214,7 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog, const SweepE
     : net_(net), prog_(prog), eq_(eq) {
   // The table's bits leave kTableShift for the node: a wider network runs every gate by operation.
   const bool tables = net.var_count() <= kNodeMask;
-  auto arity = [&](std::size_t p) { return static_cast<unsigned>(eq.args(nodes[p]).size()); };
+  auto arity = [&](std::size_t p) { return static_cast<unsigned>(eq.arity(nodes[p])); };
   auto op = [&](std::size_t p) { return eq.op(nodes[p]); };
   // Per rank: its groups (one arity and operation) of kLongGroup nodes or more keep their
   // operation's loop, which decodes no table; the shorter ones share table runs, one per arity
@@ -269,9 +278,16 @@ void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel, s
 }
 
 void DenseSweep::append_truth(std::uint32_t node, std::uint32_t rank, std::uint32_t arity) {
-  open_run(rank, kTruth[arity], arity);
-  records_.push_back(node);
-  records_.push_back(*SweepEquations::truth_table(eq_.op(node), arity, eq_.flips(node)));
+  const std::uint32_t table = *SweepEquations::truth_table(eq_.op(node), arity, eq_.flips(node)) &
+                              ((1u << (1u << arity)) - 1);
+  if (arity <= kMaxPacked && net_.var_count() <= kNodeMask) {
+    open_run(rank, kTruthPacked[arity], arity);
+    records_.push_back(node | table << kTableShift);
+  } else {
+    open_run(rank, kTruth[arity], arity);
+    records_.push_back(node);
+    records_.push_back(table);
+  }
   push_args(node, arity);
   runs_.back().end = static_cast<std::uint32_t>(records_.size());
   ++runs_.back().nodes;
@@ -286,9 +302,8 @@ void DenseSweep::open_run(std::uint32_t rank, Kernel kernel, std::uint32_t arity
 }
 
 void DenseSweep::push_args(std::uint32_t node, std::uint32_t width) {
-  const auto args = eq_.args(node);
-  for (VarId a : args) records_.push_back(a.index());
-  for (std::size_t k = args.size(); k < width; ++k) records_.push_back(args[0].index());
+  const std::size_t n = eq_.arity(node);
+  for (std::size_t k = 0; k < width; ++k) records_.push_back(eq_.arg(node, k < n ? k : 0).index());
 }
 
 // Any other node: EvalProgram's own evaluation, the pending flag from its argument list.
@@ -311,13 +326,13 @@ std::vector<std::uint32_t> DenseSweep::nodes() const {
   std::vector<std::uint32_t> out;
   out.reserve(records_.size());
   for (const Run& run : runs_) {
-    // A table run's records carry the table in the node's top bits, a truth-table run's in a
-    // word of their own.
+    // A table run's records carry the table in the node's top bits, so do a packed truth-table
+    // run's; the other truth-table runs' in a word of their own.
     auto is_in = [&](const Kernel(&kernels)[kMaxSymmetric + 1]) {
       return run.kernel != nullptr &&
              std::find(std::begin(kernels), std::end(kernels), run.kernel) != std::end(kernels);
     };
-    const bool table = is_in(kSymmetric);
+    const bool table = is_in(kSymmetric) || is_in(kTruthPacked);
     const std::uint32_t step = run.kernel == nullptr ? 1 : run.arity + (is_in(kTruth) ? 2 : 1);
     for (std::uint32_t k = run.begin; k < run.end; k += step)
       out.push_back(table ? records_[k] & kNodeMask : records_[k]);

@@ -92,7 +92,7 @@ void LevelizedRun::build_sweep() {
   node_at.reserve(net_.nodes().size() - eq_->deferred_count());
   for (VarId v : net_.nodes())
     if (!eq_->deferred(v.index())) node_at.push_back(v.index());
-  auto key = [&](std::uint32_t v) { return std::tuple(rank_[v], eq_->args(v).size(), eq_->op(v)); };
+  auto key = [&](std::uint32_t v) { return std::tuple(rank_[v], eq_->arity(v), eq_->op(v)); };
   std::stable_sort(node_at.begin(), node_at.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
   std::vector<std::uint32_t> rank_at(node_at.size());
@@ -126,14 +126,13 @@ void LevelizedRun::build_sparse() {
   gates_.resize(node_at.size() + 1);  // the last one ends the lists
   for (std::size_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
-    const auto args = eq.args(v);
+    const std::size_t n = eq.arity(v);
     Gate& g = gates_[p];
     g.node = v;
-    const auto table =
-        SweepEquations::truth_table(eq.op(v), static_cast<unsigned>(args.size()), eq.flips(v));
+    const auto table = SweepEquations::truth_table(eq.op(v), static_cast<unsigned>(n), eq.flips(v));
     if (!table) continue;
     g.table = *table;
-    for (std::size_t i = 0; i < 4; ++i) g.arg[i] = args[i < args.size() ? i : 0].index();
+    for (std::size_t i = 0; i < 4; ++i) g.arg[i] = eq.arg(v, i < n ? i : 0).index();
   }
   step_bits_.assign(rank_end_.size() / 64 + 1, 0);
   if (deferral) return build_reach_through_deferred(pos);

@@ -26,8 +26,9 @@ std::uint8_t SweepEquations::follows(Op op, std::size_t arity) {
 
 SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool defer)
     : net_(net), prog_(prog) {
-  if (!defer) return;
   const std::size_t vars = net.var_count();
+  // A root's index and its flip share a word.
+  if (!defer || vars >= (std::size_t{1} << 31)) return;
   // By VarId index: for a follower, 2 | its flip (its value with its argument at 0); else 0.
   std::vector<std::uint8_t> follower(vars, 0);
   // 1: read by something the sweep cannot give a root: a register, the outputs, another block.
@@ -81,37 +82,42 @@ SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool
     }
   }
   for (VarId v : net.nodes())
-    if (deferred(v.index())) deferred_.push_back({v.index(), root[v.index()], flip[v.index()]});
+    if (deferred(v.index()))
+      deferred_.push_back({v.index(), root[v.index()] << 1 | flip[v.index()]});
   std::sort(deferred_.begin(), deferred_.end(),
             [](const Deferred& a, const Deferred& b) { return a.node < b.node; });
-  args_.assign(net.all_args().begin(), net.all_args().end());
-  ops_.assign(vars, Op::call);
-  flips_.assign(vars, 0);
-  const auto offsets = net.arg_offsets();
-  for (VarId v : net.nodes()) {
-    ops_[v.index()] = prog.op(v.index());
-    std::uint32_t mask = 0;
-    for (std::uint32_t k = offsets[v.index()]; k < offsets[v.index() + 1]; ++k) {
-      const std::uint32_t a = args_[k].index();
-      if (!deferred(a)) continue;
-      args_[k] = VarId(root[a]);
-      mask |= std::uint32_t{flip[a]} << (k - offsets[v.index()]);
-    }
-    if (mask == 0) continue;
-    // Every gate of one argument is a follower; one that is kept reads the root of a deferred
-    // one as a buffer or an inverter, whichever its value at the root's 0 says.
-    if (offsets[v.index() + 1] - offsets[v.index()] == 1)
-      ops_[v.index()] = ((follower[v.index()] ^ mask) & 1) != 0 ? Op::b_inv : Op::b_buf;
-    else
-      flips_[v.index()] = static_cast<std::uint8_t>(mask);
-  }
+}
+
+VarId SweepEquations::arg(std::uint32_t v, std::size_t i) const {
+  const VarId a = net_.args(VarId(v))[i];
+  const auto r = root(a.index());
+  return r ? r->root : a;
+}
+
+SweepEquations::Op SweepEquations::op(std::uint32_t v) const {
+  const Op own = prog_.op(v);
+  if (arity(v) != 1) return own;
+  const auto r = root(net_.args(VarId(v))[0].index());
+  if (!r || r->flip == 0) return own;
+  // Every gate of one argument that reads a deferred follower is a follower itself (a bijection):
+  // inverted by the chain, it is an inverter where it was a buffer and the other way round.
+  return (follows(own, 1) & 1) == 0 ? Op::b_inv : Op::b_buf;
+}
+
+std::uint32_t SweepEquations::flips(std::uint32_t v) const {
+  const auto args = net_.args(VarId(v));
+  if (args.size() < 2 || deferred_.empty()) return 0;
+  std::uint32_t mask = 0;
+  for (std::size_t i = 0; i < args.size(); ++i)
+    if (const auto r = root(args[i].index())) mask |= static_cast<std::uint32_t>(r->flip) << i;
+  return mask;
 }
 
 std::optional<SweepEquations::Root> SweepEquations::root(std::uint32_t v) const {
   if (!deferred(v)) return std::nullopt;
   const auto it = std::lower_bound(deferred_.begin(), deferred_.end(), v,
                                    [](const Deferred& d, std::uint32_t x) { return d.node < x; });
-  return Root{VarId(it->root), it->flip};
+  return Root{VarId(it->root_flip >> 1), Value{it->root_flip & 1}};
 }
 
 }  // namespace mvl

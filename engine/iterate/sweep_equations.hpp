@@ -13,7 +13,6 @@
 // nearly all of them read by gates and flip-flops only.
 #include <cstdint>
 #include <optional>
-#include <span>
 #include <vector>
 
 #include "engine/compiled/eval_program.hpp"
@@ -40,16 +39,6 @@ class SweepEquations {
     return !deferred_bits_.empty() && ((deferred_bits_[v >> 6] >> (v & 63)) & 1) != 0;
   }
   std::size_t deferred_count() const { return deferred_.size(); }
-  // What node v computes over args(v): op(v), argument i inverted where bit i of flips(v) is set.
-  // A follower whose argument is deferred takes its chain's flip into its operation (a buffer
-  // becomes an inverter), so only gates of 2 to 4 arguments have flips.
-  std::span<const VarId> args(std::uint32_t v) const {
-    const auto offsets = net_.arg_offsets();
-    const std::span<const VarId> all = args_.empty() ? net_.all_args() : args_;
-    return all.subspan(offsets[v], offsets[v + 1] - offsets[v]);
-  }
-  Op op(std::uint32_t v) const { return ops_.empty() ? prog_.op(v) : ops_[v]; }
-  std::uint32_t flips(std::uint32_t v) const { return flips_.empty() ? 0 : flips_[v]; }
   // A deferred follower's root and flip (its value is the root's xor the flip); nullopt for any
   // other variable.
   struct Root {
@@ -57,22 +46,27 @@ class SweepEquations {
     Value flip;
   };
   std::optional<Root> root(std::uint32_t v) const;
+  // What node v computes: op(v) over its arity(v) arguments arg(v, i) (a deferred one replaced
+  // by its root), argument i inverted where bit i of flips(v) is set. A follower whose argument
+  // is deferred takes its chain's flip into its operation (a buffer becomes an inverter), so only
+  // gates of 2 to 4 arguments have flips. Computed when asked (at construction of the sweep's
+  // forms), so that deferral costs no copy of the arguments.
+  std::size_t arity(std::uint32_t v) const { return net_.args(VarId(v)).size(); }
+  VarId arg(std::uint32_t v, std::size_t i) const;
+  Op op(std::uint32_t v) const;
+  std::uint32_t flips(std::uint32_t v) const;
   // Writes every deferred follower's value from its root's.
   void complete(Value* state) const {
-    for (const Deferred& d : deferred_) state[d.node] = state[d.root] ^ d.flip;
+    for (const Deferred& d : deferred_) state[d.node] = state[d.root_flip >> 1] ^ (d.root_flip & 1);
   }
 
  private:
   const Network& net_;
   const EvalProgram& prog_;
-  // Empty without a deferred follower (then the Network's arguments and the program's operations
-  // serve); else by argument slot and by VarId index.
-  std::vector<VarId> args_;
-  std::vector<Op> ops_;
-  std::vector<std::uint8_t> flips_;
+  // By node, for binary search (root()): 8 bytes a deferred follower, and the bitmap a bit a
+  // variable (nothing without deferral). root_flip: the root's VarId index << 1 | the flip.
   struct Deferred {
-    std::uint32_t node, root;
-    Value flip;
+    std::uint32_t node, root_flip;
   };
   std::vector<Deferred> deferred_;
   std::vector<std::uint64_t> deferred_bits_;

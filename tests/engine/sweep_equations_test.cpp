@@ -3,7 +3,6 @@
 // read, a kept follower's operation turned by its chain, and the values complete() writes.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -33,7 +32,8 @@ struct Fixture {
   std::uint32_t id(const char* name) const { return net.find(name)->index(); }
   std::vector<std::string> arg_names(const SweepEquations& eq, const char* name) const {
     std::vector<std::string> out;
-    for (VarId a : eq.args(id(name))) out.emplace_back(net.name(a));
+    for (std::size_t i = 0; i < eq.arity(id(name)); ++i)
+      out.emplace_back(net.name(eq.arg(id(name), i)));
     return out;
   }
 };
@@ -112,8 +112,9 @@ TEST(SweepEquations, WithoutDeferralTheyAreTheNetworks) {
     EXPECT_FALSE(eq.deferred(v.index()));
     EXPECT_EQ(eq.op(v.index()), f.prog.op(v.index()));
     EXPECT_EQ(eq.flips(v.index()), 0u);
-    EXPECT_TRUE(std::equal(eq.args(v.index()).begin(), eq.args(v.index()).end(),
-                           f.net.args(v).begin(), f.net.args(v).end()));
+    ASSERT_EQ(eq.arity(v.index()), f.net.args(v).size());
+    for (std::size_t i = 0; i < f.net.args(v).size(); ++i)
+      EXPECT_EQ(eq.arg(v.index(), i), f.net.args(v)[i]);
   }
 }
 
