@@ -150,4 +150,13 @@ class Network {
   std::size_t max_arity_ = 0;
 };
 
+// A register whose next value is its one argument's, a binary buffer that cannot refuse it and
+// has no memory (a D flip-flop): the Simulator copies it at the clock, and the levelized sweep may
+// let it read a deferred follower through its root (sweep_equations.hpp).
+inline bool copies_its_argument(const Network& net, VarId reg) {
+  const BoolForm form = net.block(reg).bool_form();
+  return form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
+         net.args(reg).size() == 1 && !net.may_fail(reg) && net.block(reg).memory_words() == 0;
+}
+
 }  // namespace mvl

@@ -34,14 +34,9 @@ SweepEquations::SweepEquations(const Network& net, const EvalProgram& prog, bool
   // 1: read by something the sweep cannot give a root: a register, the outputs, another block.
   std::vector<std::uint8_t> kept(vars, 0);
   for (VarId o : net.outputs()) kept[o.index()] = 1;
-  for (VarId r : net.registers()) {
-    const BoolForm form = net.block(r).bool_form();
-    const bool copies = form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
-                        net.args(r).size() == 1 && !net.may_fail(r) &&
-                        net.block(r).memory_words() == 0;
-    if (!copies)
+  for (VarId r : net.registers())
+    if (!copies_its_argument(net, r))
       for (VarId a : net.args(r)) kept[a.index()] = 1;
-  }
   for (VarId v : net.nodes()) {
     const auto args = net.args(v);
     const auto table = truth_table(prog.op(v.index()), static_cast<unsigned>(args.size()));

@@ -25,19 +25,32 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
       words += w;
     }
   memory_.resize(words);
-  for (std::uint32_t i = 0; i < net.registers().size(); ++i) {
-    const VarId r = net.registers()[i];
+  classify_registers();
+  changed_.resize(net.inputs().size() + net.registers().size());
+  reset();
+  trim_heap_after_setup(net.var_count());
+}
+
+// By how clock() computes each register's next value; a copy reads a deferred follower through
+// its root, so this follows the iterator.
+void Simulator::classify_registers() {
+  for (auto* list : {&copy_regs_, &copy_from_, &plain_regs_, &checked_regs_, &other_regs_})
+    list->clear();
+  node_copies_.clear();
+  readers_begin_.clear();  // the copy readers are built again by the next clean settle
+  clean_ = false;
+  marked_count_ = 0;
+  for (std::uint32_t i = 0; i < net_.registers().size(); ++i) {
+    const VarId r = net_.registers()[i];
     if (memory_at_[i] != kNoMemory) {
       other_regs_.push_back(i);
       continue;
     }
-    const BoolForm form = net.block(r).bool_form();
-    if (net.may_fail(r)) {
+    if (net_.may_fail(r)) {
       checked_regs_.push_back(i);
       other_regs_.push_back(i);
-    } else if (form.op == BoolOp::buf && form.encoding == BoolEncoding::binary &&
-               net.args(r).size() == 1) {
-      VarId from = net.args(r)[0];
+    } else if (copies_its_argument(net_, r)) {
+      VarId from = net_.args(r)[0];
       std::uint32_t flip = 0;
       // A deferred follower (IterationOptions::defer_followers) is read through its root, which
       // may be a register.
@@ -45,7 +58,7 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
         from = root->first;
         flip = static_cast<std::uint32_t>(root->second);
       }
-      if (net.is_register(from)) {
+      if (net_.is_register(from)) {
         copy_regs_.push_back(i);
         copy_from_.push_back(from.index() | flip << 31);
       } else {
@@ -58,9 +71,6 @@ Simulator::Simulator(const Network& net, Trace trace, IterationOptions options)
   }
   through_next_ = other_regs_;
   through_next_.insert(through_next_.end(), copy_regs_.begin(), copy_regs_.end());
-  changed_.resize(net.inputs().size() + net.registers().size());
-  reset();
-  trim_heap_after_setup(net.var_count());
 }
 
 void Simulator::reset(bool zero_registers) {
@@ -282,6 +292,7 @@ void Simulator::set_register(VarId reg, Value v) {
 void Simulator::set_trace(Trace trace) {
   end_deferral();
   iterator_.emplace(net_, std::move(trace), options_);
+  classify_registers();
 }
 
 // Another trace, or the tracker, reads every variable: the deferred followers take their values,

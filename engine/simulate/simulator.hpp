@@ -74,6 +74,7 @@ class Simulator {
   // Before another iterator or the tracker reads the state: the deferred followers completed,
   // the next run fresh (simulator.cpp says why).
   void end_deferral();
+  void classify_registers();
   // Writes value_of(i) into variable id_of(i), i < n, and appends those that changed to
   // changed_.
   template <class IdOf, class ValueOf>

@@ -531,6 +531,22 @@ std::string random_sequential_bench(std::mt19937_64& rng, int inputs, int dffs, 
   return text;
 }
 
+// 1 to 6 inputs, 2 to 9 flip-flops, 10 to 49 gates.
+Network random_sequential(std::mt19937_64& rng) {
+  const int inputs = 1 + static_cast<int>(rng() % 6);
+  const int dffs = 2 + static_cast<int>(rng() % 8);
+  return bench(random_sequential_bench(rng, inputs, dffs, 10 + static_cast<int>(rng() % 40)));
+}
+
+// Tact t of ten: busy (every input drawn), quiet (one flipped) or unchanged.
+void draw_inputs(std::vector<Value>& in, int t, std::mt19937_64& rng) {
+  if (t % 10 < 3) {
+    for (Value& v : in) v = rng() % 2;
+  } else if (t % 10 < 7) {
+    in[rng() % in.size()] ^= 1;
+  }
+}
+
 // The sparse sweep's simulator clocks only the copies whose source changed (simulator.hpp,
 // clean_); the buckets' (an observer turns the sweep off) clocks every register. Every state after
 // each settle and each clock must agree, through tacts that change one input or all, a register
@@ -543,19 +559,13 @@ TEST(Simulator, CopiesClockedFromWhatChangedEqualEveryRegisterClocked) {
   IterationOptions sparse;
   sparse.sweep = SweepForm::sparse;
   for (int trial = 0; trial < 30; ++trial) {
-    const int inputs = 1 + static_cast<int>(rng() % 6);
-    const int dffs = 2 + static_cast<int>(rng() % 8);
-    const Network net =
-        bench(random_sequential_bench(rng, inputs, dffs, 10 + static_cast<int>(rng() % 40)));
+    const Network net = random_sequential(rng);
+    const std::size_t inputs = net.inputs().size();
     Simulator every(net, test::levelized(net), observed);
     Simulator changed(net, test::levelized(net), sparse);
-    std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
+    std::vector<Value> in(inputs, 0);
     for (int t = 0; t < 50; ++t) {
-      if (t % 10 < 3) {
-        for (Value& v : in) v = rng() % 2;
-      } else if (t % 10 < 7) {
-        in[rng() % in.size()] ^= 1;
-      }
+      draw_inputs(in, t, rng);
       ASSERT_EQ(every.settle(in).status, IterationStatus::solved);
       ASSERT_EQ(changed.settle(in).status, IterationStatus::solved);
       if (t == 23) {
@@ -592,18 +602,19 @@ TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
   observed.observer = &silent;
   std::size_t deferred_seen = 0;
   for (int trial = 0; trial < 30; ++trial) {
-    const int inputs = 1 + static_cast<int>(rng() % 6);
-    const int dffs = 2 + static_cast<int>(rng() % 8);
-    const Network net =
-        bench(random_sequential_bench(rng, inputs, dffs, 10 + static_cast<int>(rng() % 40)));
+    const Network net = random_sequential(rng);
+    const std::size_t inputs = net.inputs().size();
     Simulator every(net, test::levelized(net), observed);
     std::vector<Simulator> deferring;
+    IterationOptions o;
+    o.defer_followers = true;
     for (SweepForm form : {SweepForm::sparse, SweepForm::adaptive}) {
-      IterationOptions o;
       o.sweep = form;
-      o.defer_followers = true;
       deferring.emplace_back(net, test::levelized(net), o);
     }
+    // Built on the event trace, which defers nothing: its flip-flops read their own arguments
+    // until the levelized trace comes at tact 3.
+    deferring.emplace_back(net, Trace::event(net), o);
     // The flip-flops read a deferred follower through its root: their arguments may be stale.
     std::vector<VarId> exact(net.outputs().begin(), net.outputs().end());
     exact.insert(exact.end(), net.registers().begin(), net.registers().end());
@@ -612,13 +623,10 @@ TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
         ASSERT_EQ(s.state()[v.index()], every.state()[v.index()])
             << net.name(v) << ", trial " << trial << ", " << when << " " << t;
     };
-    std::vector<Value> in(static_cast<std::size_t>(inputs), 0);
+    std::vector<Value> in(inputs, 0);
     for (int t = 0; t < 50; ++t) {
-      if (t % 10 < 3) {
-        for (Value& v : in) v = rng() % 2;
-      } else if (t % 10 < 7) {
-        in[rng() % in.size()] ^= 1;
-      }
+      draw_inputs(in, t, rng);
+      if (t == 3) deferring.back().set_trace(test::levelized(net));
       if (t == 30 || t == 40) {
         every.set_trace(t == 30 ? Trace::event(net) : test::levelized(net));
         for (Simulator& s : deferring)
