@@ -65,9 +65,9 @@ class DenseSweep {
     std::uint32_t nodes;
   };
   std::uint64_t by_program(const Run& run, Tact& t) const;
-  // The node's record (its VarId index or'ed with its table, then for a truth-table run its
-  // table, then its arguments, the first repeated up to width) at the end of the last run, or of
-  // a new one when the kernel, the width or the rank differ.
+  // The node's record (its VarId index or'ed with its table, then its arguments, the first
+  // repeated up to width) at the end of the last run, or of a new one when the kernel, the width
+  // or the rank differ; append_truth: in a truth-table run (dense_sweep.cpp, truth()).
   void append(std::uint32_t node, std::uint32_t rank, Kernel kernel, std::uint32_t table,
               std::uint32_t width);
   void append_truth(std::uint32_t node, std::uint32_t rank, std::uint32_t arity);

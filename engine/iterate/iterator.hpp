@@ -45,9 +45,10 @@ struct IterationOptions {
   StepObserver* observer = nullptr;
   SweepForm sweep = SweepForm::adaptive;
   // The levelized trace's sweep may leave the buffers and inverters that only Boolean gates of 1
-  // to 4 arguments read (no register, no output, no other block) unwritten
+  // to 4 arguments and D flip-flops read (no output, no other block or register) unwritten
   // (sweep_equations.hpp): after a run their values in the state are stale, and their change
-  // counts 0, until Iterator::complete. For a caller that reads the outputs and registers only.
+  // counts 0, until Iterator::complete; a flip-flop reads one through deferred_root. For a caller
+  // that reads the outputs and registers only (the Simulator does).
   bool defer_followers = false;
 };
 

@@ -18,7 +18,8 @@
 // form (dense_sweep.hpp), which computes the same sweep without branches once a seventh of the
 // nodes are pending (on a moving average, sweep_densely()). Both forms compute the equations of
 // SweepEquations: with IterationOptions::defer_followers, the buffers and inverters that only
-// gates read have no position at all, their readers reading the roots of their chains.
+// gates and flip-flops read have no position at all, their readers reading the roots of their
+// chains.
 #include <cstdint>
 #include <optional>
 #include <span>

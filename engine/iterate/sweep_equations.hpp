@@ -9,8 +9,8 @@
 // exactly as before, and a deferred follower's own value, its root's xor its flip, is written
 // when asked (complete()). A register that copies its argument (a binary buffer of one argument
 // that cannot refuse it and has no memory: the Simulator's D flip-flop) reads it as root(), so it
-// does not keep it either. Three fifths of the gates of the ISCAS-89 circuits are inverters,
-// nearly all of them read by gates and flip-flops only.
+// does not keep it either. Three fifths of the gates of s5378, s9234, s13207, s15850 and s38417
+// are inverters, nearly all of them read by gates and flip-flops only.
 #include <cstdint>
 #include <optional>
 #include <vector>
