@@ -133,7 +133,7 @@ class Run final : public Command {
     // 4. The tact loop: settle, sample, clock. --passes runs it again from reset, for timing only:
     // the results are the first pass's.
     // The loop reads the outputs only (and a waveform's observer turns the sweep off).
-    iteration_.defer_followers = true;
+    iteration_.defer_internal = true;
     Simulator sim(*net, std::move(*trace), iteration_);
     sim.reset(zero_registers_);
     sim.set_active_structure(active_structure_);

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     mvl::IterationOptions options;
-    options.defer_followers = true;  // as mvlsim run has it
+    options.defer_internal = true;  // as mvlsim run has it
     mvl::Simulator sim(*net, std::move(*trace), options);
     scalar_setup_s = now() - t0;
     t0 = now();

@@ -87,7 +87,8 @@ std::uint64_t symmetric(const std::uint32_t* rec, const std::uint32_t* const end
 }
 
 // A gate that reads a deferred follower's root (sweep_equations.hpp) reads it through the
-// chain's flip, which its own table takes in, over sum(arg_i << i): the record holds the node
+// chain's flip, and a host reads its leaves through the gates it merged, both in its own table,
+// over sum(arg_i << i): the record holds the node
 // (kPacked: with the table in its top bits, as for the symmetric tables above; else the table in
 // the next word), then its arguments. A table of two arguments fits in the top bits: the records
 // of a deferral are then no longer than those without (seq netlist of 10^6 gates, make
@@ -157,13 +158,19 @@ DenseSweep::Kernel by_operation(Op op, unsigned arity) {
 
 constexpr DenseSweep::Kernel kSymmetric[kMaxSymmetric + 1] = {nullptr, &symmetric<1>, &symmetric<2>,
                                                               &symmetric<3>, &symmetric<4>};
-// Gates with flips have 2 to 4 arguments (a follower takes its flip into its operation); a
-// table of 2 arguments (4 bits) fits in the kMaxSymmetric + 1 bits above kTableShift.
+// Gates with flips and hosts have 2 to 4 arguments (a follower takes its flip into its
+// operation); a table of 2 arguments (4 bits) fits in the kMaxSymmetric + 1 bits above
+// kTableShift.
 constexpr DenseSweep::Kernel kTruth[kMaxSymmetric + 1] = {nullptr, nullptr, &truth<2, false>,
                                                           &truth<3, false>, &truth<4, false>};
 constexpr unsigned kMaxPacked = 2;
 constexpr DenseSweep::Kernel kTruthPacked[kMaxSymmetric + 1] = {nullptr, nullptr, &truth<2, true>,
                                                                 nullptr, nullptr};
+
+bool is_in(const DenseSweep::Kernel (&kernels)[kMaxSymmetric + 1], DenseSweep::Kernel kernel) {
+  return kernel != nullptr &&
+         std::find(std::begin(kernels), std::end(kernels), kernel) != std::end(kernels);
+}
 
 // A gate of n arguments joins a table run of m > n arguments with its first argument repeated
 // m - n more times, when m >= 2n - 1: the first argument then weighs w = m - n + 1 in the count
@@ -218,17 +225,17 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog, const SweepE
   auto op = [&](std::size_t p) { return eq.op(nodes[p]); };
   // Per rank: its groups (one arity and operation) of kLongGroup nodes or more keep their
   // operation's loop, which decodes no table; the shorter ones share table runs, one per arity
-  // that hosts some (hosts()), unless a run would hold a single group. The gates with flips come
-  // last, in truth-table runs.
+  // that hosts some (hosts()), unless a run would hold a single group. The gates that need their
+  // own table (SweepEquations::needs_table) come last, in truth-table runs.
   std::vector<std::uint32_t> short_at[kMaxSymmetric + 1];  // positions, by arity
-  std::vector<std::uint32_t> plain, flipped;               // positions
+  std::vector<std::uint32_t> plain, tabled;                // positions
   for (std::size_t p = 0, end = 0; p < nodes.size(); p = end) {
     end = p;
     while (end < nodes.size() && ranks[end] == ranks[p]) ++end;
     plain.clear();
-    flipped.clear();
+    tabled.clear();
     for (std::size_t k = p; k < end; ++k)
-      (eq.flips(nodes[k]) != 0 ? flipped : plain).push_back(static_cast<std::uint32_t>(k));
+      (eq.needs_table(nodes[k]) ? tabled : plain).push_back(static_cast<std::uint32_t>(k));
     std::size_t groups[kMaxSymmetric + 1] = {}, short_nodes[kMaxSymmetric + 1] = {};
     for (auto& at : short_at) at.clear();
     for (std::size_t g = 0, g_end = 0; g < plain.size(); g = g_end) {
@@ -260,7 +267,7 @@ DenseSweep::DenseSweep(const Network& net, const EvalProgram& prog, const SweepE
           else
             append(nodes[k], ranks[k], by_operation(op(k), n), 0, n);
       }
-    for (std::uint32_t k : flipped) append_truth(nodes[k], ranks[k], arity(k));
+    for (std::uint32_t k : tabled) append_truth(nodes[k], ranks[k], arity(k));
   }
   // Grown by doubling: up to half of each array would be room never used.
   records_.shrink_to_fit();
@@ -278,8 +285,7 @@ void DenseSweep::append(std::uint32_t node, std::uint32_t rank, Kernel kernel, s
 }
 
 void DenseSweep::append_truth(std::uint32_t node, std::uint32_t rank, std::uint32_t arity) {
-  const std::uint32_t table = *SweepEquations::truth_table(eq_.op(node), arity, eq_.flips(node)) &
-                              ((1u << (1u << arity)) - 1);
+  const std::uint32_t table = *eq_.table(node) & ((1u << (1u << arity)) - 1);
   if (arity <= kMaxPacked && net_.var_count() <= kNodeMask) {
     open_run(rank, kTruthPacked[arity], arity);
     records_.push_back(node | table << kTableShift);
@@ -328,14 +334,31 @@ std::vector<std::uint32_t> DenseSweep::nodes() const {
   for (const Run& run : runs_) {
     // A table run's records carry the table in the node's top bits, so do a packed truth-table
     // run's; the other truth-table runs' in a word of their own.
-    auto is_in = [&](const Kernel(&kernels)[kMaxSymmetric + 1]) {
-      return run.kernel != nullptr &&
-             std::find(std::begin(kernels), std::end(kernels), run.kernel) != std::end(kernels);
-    };
-    const bool table = is_in(kSymmetric) || is_in(kTruthPacked);
-    const std::uint32_t step = run.kernel == nullptr ? 1 : run.arity + (is_in(kTruth) ? 2 : 1);
+    const bool table = is_in(kSymmetric, run.kernel) || is_in(kTruthPacked, run.kernel);
+    const std::uint32_t step =
+        run.kernel == nullptr ? 1 : run.arity + (is_in(kTruth, run.kernel) ? 2 : 1);
     for (std::uint32_t k = run.begin; k < run.end; k += step)
       out.push_back(table ? records_[k] & kNodeMask : records_[k]);
+  }
+  return out;
+}
+
+std::vector<DenseSweep::TruthRecord> DenseSweep::truth_records() const {
+  std::vector<TruthRecord> out;
+  std::uint32_t position = 0;
+  for (const Run& run : runs_) {
+    const bool packed = is_in(kTruthPacked, run.kernel);
+    if (!packed && !is_in(kTruth, run.kernel)) {
+      position += run.nodes;
+      continue;
+    }
+    const std::uint32_t head = packed ? 1 : 2;
+    for (std::uint32_t k = run.begin; k < run.end; k += run.arity + head) {
+      TruthRecord r{
+          position++, packed ? records_[k] >> kTableShift : records_[k + 1], run.arity, {}};
+      for (std::uint32_t i = 0; i < run.arity; ++i) r.arg[i] = records_[k + head + i];
+      out.push_back(r);
+    }
   }
   return out;
 }

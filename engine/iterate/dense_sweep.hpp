@@ -1,6 +1,6 @@
 #pragma once
 // Private to engine/iterate: the levelized sweep (levelized_run.hpp) computed for every node of
-// the tact at once, for tacts where a seventh of the nodes or more are pending. A sparse sweep pays
+// the tact at once, for tacts where a quarter of the nodes or more are pending. A sparse sweep pays
 // per event for the branches it cannot predict: which node is next, whether its value changed,
 // which readers it has. Here every node is evaluated, in runs of one rank and width (one operation
 // and arity, or a table run of gates padded to its width), each a loop without those branches. A
@@ -15,8 +15,8 @@
 //
 // The nodes come in the sweep's order (by rank, and within a rank by arity and operation); within
 // a rank their order is free, since no node reads one of its own rank. Each computes what the
-// SweepEquations say: a gate that reads a deferred follower's root inverted runs in a truth-table
-// run of its arity.
+// SweepEquations say: a gate that reads a deferred follower's root inverted, or a host of merged
+// gates, runs in a truth-table run of its arity.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -48,6 +48,14 @@ class DenseSweep {
   // The nodes (VarId indices) in the order of the records: by rank as given, each rank's nodes in
   // the order of its runs.
   std::vector<std::uint32_t> nodes() const;
+  // The nodes of the truth-table runs (SweepEquations::needs_table), by position in nodes(): the
+  // table over sum(arg_i << i) as SweepEquations::table has it (over 2^arity bits) and the
+  // arguments. The records hold the hosts' equations once SweepEquations::release_hosts().
+  struct TruthRecord {
+    std::uint32_t position, table, arity;
+    std::uint32_t arg[4];
+  };
+  std::vector<TruthRecord> truth_records() const;
 
   // A fixed loop over a run's records: (arity + 1) VarId indices each, the node then its
   // arguments. Returns how many nodes were pending. Chosen at construction. from_solution: the

@@ -44,12 +44,13 @@ struct IterationOptions {
   std::uint32_t max_cycle = 64;       // longest cycle of states reported
   StepObserver* observer = nullptr;
   SweepForm sweep = SweepForm::adaptive;
-  // The levelized trace's sweep may leave the buffers and inverters that only Boolean gates of 1
-  // to 4 arguments and D flip-flops read (no output, no other block or register) unwritten
-  // (sweep_equations.hpp): after a run their values in the state are stale, and their change
-  // counts 0, until Iterator::complete; a flip-flop reads one through deferred_root. For a caller
-  // that reads the outputs and registers only (the Simulator does).
-  bool defer_followers = false;
+  // The levelized trace's sweep may leave internal nodes unwritten (sweep_equations.hpp): the
+  // buffers and inverters that only Boolean gates of 1 to 4 arguments and D flip-flops read (no
+  // output, no other block or register), and the gates merged into the one gate that reads them
+  // or that nothing reads. After a run their values in the state are stale, and their change
+  // counts 0, until Iterator::complete; a flip-flop reads a deferred follower through
+  // deferred_root. For a caller that reads the outputs and registers only (the Simulator does).
+  bool defer_internal = false;
 };
 
 // failure: a block refused its arguments (a forbidden combination, a conflict of drivers); the
@@ -102,7 +103,7 @@ class Iterator {
   // levelized trace's sweep in its sparse form. nullopt otherwise (a dense sweep writes every
   // count instead, other traces keep no list).
   std::optional<std::span<const std::uint32_t>> changed_nodes() const;
-  // Writes the values that the last run left unwritten (IterationOptions::defer_followers) into
+  // Writes the values that the last run left unwritten (IterationOptions::defer_internal) into
   // state, a state that run gave; nothing for the other runs.
   void complete(State& state) const;
   // Whether runs leave some values unwritten (see complete).

@@ -86,7 +86,7 @@ void LevelizedRun::build_sweep() {
       if (net_.is_node(a) && rank_[a.index()] >= rank_[v.index()]) return;
   }
   sweep_ = true;
-  eq_.emplace(net_, prog_, options_.defer_followers);
+  eq_.emplace(net_, prog_, options_.defer_internal);
   // The deferred followers have no position: neither form evaluates them.
   std::vector<std::uint32_t> node_at;
   node_at.reserve(net_.nodes().size() - eq_->deferred_count());
@@ -103,6 +103,7 @@ void LevelizedRun::build_sweep() {
   sweep_nodes_ = node_at.size();
   sweep_bits_.assign(sweep_nodes_ / 64 + 1, 0);
   dense_.emplace(net_, prog_, *eq_, node_at, rank_at);
+  eq_->release_hosts();
 }
 
 void LevelizedRun::build_sparse() {
@@ -126,13 +127,22 @@ void LevelizedRun::build_sparse() {
   gates_.resize(node_at.size() + 1);  // the last one ends the lists
   for (std::size_t p = 0; p < node_at.size(); ++p) {
     const std::uint32_t v = node_at[p];
-    const std::size_t n = eq.arity(v);
     Gate& g = gates_[p];
     g.node = v;
-    const auto table = SweepEquations::truth_table(eq.op(v), static_cast<unsigned>(n), eq.flips(v));
+    if (eq.needs_table(v)) continue;  // from the dense form's records, below
+    const std::size_t n = eq.arity(v);
+    const auto table = eq.table(v);
     if (!table) continue;
     g.table = *table;
     for (std::size_t i = 0; i < 4; ++i) g.arg[i] = eq.arg(v, i < n ? i : 0).index();
+  }
+  // Their tables over 2^arity bits, widened to 4 slots (the slots past the arity repeat the first).
+  for (const DenseSweep::TruthRecord& r : dense_->truth_records()) {
+    Gate& g = gates_[r.position];
+    g.table = 0;
+    for (unsigned index = 0; index < 16; ++index)
+      g.table |= ((r.table >> (index & ((1u << r.arity) - 1))) & 1u) << index;
+    for (std::size_t i = 0; i < 4; ++i) g.arg[i] = r.arg[i < r.arity ? i : 0];
   }
   step_bits_.assign(rank_end_.size() / 64 + 1, 0);
   if (deferral) return build_reach_through_deferred(pos);
@@ -202,6 +212,9 @@ void LevelizedRun::build_reach_through_deferred(const std::vector<std::uint32_t>
           reach_pos_.push_back(pos[f.index()]);
       }
     }
+    // A host may read a variable through several of the gates it merged.
+    std::sort(reach_pos_.begin() + begin, reach_pos_.end());
+    reach_pos_.erase(std::unique(reach_pos_.begin() + begin, reach_pos_.end()), reach_pos_.end());
     fan_range_[v] = {begin, static_cast<std::uint32_t>(reach_pos_.size())};
   };
   for (std::uint32_t p = 0; p + 1 < gates_.size(); ++p) {
@@ -213,20 +226,20 @@ void LevelizedRun::build_reach_through_deferred(const std::vector<std::uint32_t>
   for (VarId v : net_.registers()) list(v.index());
 }
 
-// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict), a follower
-// that a sparse event reaches much less (callgrind, s9234: 23 instructions a follower, 78 a
-// scanned evaluation with what its change does); so dense pays once about a seventh of the nodes
-// are pending. The activity of a circuit varies from tact to tact (s13207: 373 to 1524 of 7951
-// nodes), and a switch from dense to sparse clears every count, so the choice follows a moving
-// average of the sweeps' evaluations rather than the last one. Measured with the followers
-// (run --passes 10, us per tact, the least of 5 runs; always sparse, then adaptive with the
-// threshold at a third, a fifth, a seventh, a tenth): s5378 5.25; 5.21, 2.67, 2.67, 2.60. s13207
-// 5.65; 5.64, 5.67, 5.69, 5.93. s15850 5.32; 5.33, 5.33, 5.33, 6.54. s38417 24.4; 24.1, 21.9,
-// 19.7, 19.5. s38584 46.6; 37.5, 21.0, 20.6, 20.9. The first run evaluates everything anyway.
+// A dense node costs about 1 ns, a sparse event 8 to 12 (its branches mispredict); so dense pays
+// once a fraction of the nodes are pending, a quarter since gates are merged (their hosts' truth
+// tables cost a dense node more, and fewer nodes are left). The activity of a circuit varies
+// from tact to tact (s13207: 373 to 1524 of 7951 nodes before the deferral), and a switch from
+// dense to sparse clears every count, so the choice follows a moving average of the sweeps'
+// evaluations rather than the last one. Measured with the merged gates (run --passes 10, us per
+// tact, the least of 7 runs, with the threshold at a half, a third, a quarter, a seventh):
+// s15850 2.94, 2.87, 2.84, 3.72; s13207 3.40, 3.27, 3.49, 3.49; s38417 10.9, 9.34, 8.84, 8.77;
+// s38584 20.7, 11.5, 11.3, 11.5; s5378 3.37, 1.52, 1.50, 1.49. The first run evaluates
+// everything anyway.
 bool LevelizedRun::sweep_densely(const std::span<const VarId>* changed) const {
   if (options_.sweep != SweepForm::adaptive || changed == nullptr)
     return options_.sweep != SweepForm::sparse;
-  return recent_evaluations_ * 7 >= kRecentWeight * sweep_nodes_;
+  return recent_evaluations_ * kDenseFraction >= kRecentWeight * sweep_nodes_;
 }
 
 // A changed node (possible through Iterator::run) would have its flag overwritten before its

@@ -15,11 +15,11 @@
 // bookkeeping per event: a binary Boolean gate is read from its truth table (Gate), a buffer or
 // inverter reached by a change takes its value with it (Follower), any other node is evaluated by
 // the program. Within a rank the nodes are grouped by arity and operation, the runs of the dense
-// form (dense_sweep.hpp), which computes the same sweep without branches once a seventh of the
+// form (dense_sweep.hpp), which computes the same sweep without branches once a quarter of the
 // nodes are pending (on a moving average, sweep_densely()). Both forms compute the equations of
-// SweepEquations: with IterationOptions::defer_followers, the buffers and inverters that only
-// gates and flip-flops read have no position at all, their readers reading the roots of their
-// chains.
+// SweepEquations: with IterationOptions::defer_internal, the buffers and inverters that only
+// gates and flip-flops read, and the gates merged into their one reader, have no position at
+// all, their readers reading the roots of their chains and the hosts their leaves.
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -169,6 +169,8 @@ class LevelizedRun {
   // kRecentWeight x the moving average of the sweeps' evaluations, each sweep weighing
   // 1 / kRecentWeight; a run of every equation starts it afresh.
   static constexpr std::uint64_t kRecentWeight = 8;
+  // Dense once 1 / kDenseFraction of the nodes are pending on that average (sweep_densely()).
+  static constexpr std::uint64_t kDenseFraction = 4;
   std::uint64_t recent_evaluations_ = 0;
   void note_evaluations(std::uint64_t evaluations, bool all) {
     recent_evaluations_ =

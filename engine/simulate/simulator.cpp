@@ -52,7 +52,7 @@ void Simulator::classify_registers() {
     } else if (copies_its_argument(net_, r)) {
       VarId from = net_.args(r)[0];
       std::uint32_t flip = 0;
-      // A deferred follower (IterationOptions::defer_followers) is read through its root, which
+      // A deferred follower (IterationOptions::defer_internal) is read through its root, which
       // may be a register.
       if (const auto root = iterator_->deferred_root(from)) {
         from = root->first;

@@ -43,9 +43,9 @@ class Simulator {
   const IterationResult& resettle();
 
   const Network& network() const { return net_; }
-  // With IterationOptions::defer_followers, the followers the sweep defers hold stale values in
-  // the state after each settle (the outputs never do, nor the arguments of the registers other
-  // than D flip-flops, which read a deferred follower through its root) until complete_state(),
+  // With IterationOptions::defer_internal, the nodes the sweep defers hold stale values in the
+  // state after each settle (the outputs never do, nor the arguments of the registers other than
+  // D flip-flops, which read a deferred follower through its root) until complete_state(),
   // between a settle and the next clock.
   const State& state() const { return last_.state; }
   void complete_state() { iterator_->complete(last_.state); }

@@ -97,7 +97,7 @@ Swept sweep_all(const Network& net, const DenseSweep& sweep, const std::vector<s
 }
 
 // Every tact of one circuit, against the buckets: state, steps, evaluations and change counts. The
-// forms that defer followers (sweep_equations.hpp) agree among themselves on the same, and with the
+// forms that defer nodes (sweep_equations.hpp) agree among themselves on the same, and with the
 // buckets on the state once completed. Returns the tacts at which they evaluated fewer nodes than
 // the buckets.
 int expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& rng, int trial) {
@@ -112,7 +112,7 @@ int expect_forms_agree(const std::string& bench, int inputs, std::mt19937_64& rn
   for (SweepForm f : {SweepForm::sparse, SweepForm::dense, SweepForm::adaptive}) {
     sweeps.emplace_back(net, levelized(net), with_form(f));
     IterationOptions defer = with_form(f);
-    defer.defer_followers = true;
+    defer.defer_internal = true;
     deferring.emplace_back(net, levelized(net), defer);
   }
   EXPECT_TRUE(Iterator(net, levelized(net), with_form(SweepForm::dense)).sweeps());

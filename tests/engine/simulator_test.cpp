@@ -590,12 +590,12 @@ TEST(Simulator, CopiesClockedFromWhatChangedEqualEveryRegisterClocked) {
   }
 }
 
-// With deferred followers (IterationOptions::defer_followers) the outputs and the registers are
-// exact after every settle and clock, without completing the state (the flip-flops reading
-// deferred followers through their roots); completed, the state is the buckets'. Through the events
-// of the test above, a switch to the event trace (which reads every variable, so the simulator
-// completes the state first) and back, and active-structure tacts.
-TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
+// With deferred followers and merged gates (IterationOptions::defer_internal) the outputs and the
+// registers are exact after every settle and clock, without completing the state (the flip-flops
+// reading deferred followers through their roots); completed, the state is the buckets'. Through
+// the events of the test above, a switch to the event trace (which reads every variable, so the
+// simulator completes the state first) and back, and active-structure tacts.
+TEST(Simulator, DeferredNodesLeaveOutputsAndRegistersExact) {
   std::mt19937_64 rng(20261214);
   test::SilentObserver silent;
   IterationOptions observed;
@@ -607,7 +607,7 @@ TEST(Simulator, DeferredFollowersLeaveOutputsAndRegistersExact) {
     Simulator every(net, test::levelized(net), observed);
     std::vector<Simulator> deferring;
     IterationOptions o;
-    o.defer_followers = true;
+    o.defer_internal = true;
     for (SweepForm form : {SweepForm::sparse, SweepForm::adaptive}) {
       o.sweep = form;
       deferring.emplace_back(net, test::levelized(net), o);

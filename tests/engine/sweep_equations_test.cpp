@@ -1,6 +1,8 @@
-// The deferred followers of the levelized sweep (engine/iterate/sweep_equations.hpp), by hand:
-// which buffers and inverters are deferred and which are kept, the roots and flips their readers
-// read, a kept follower's operation turned by its chain, and the values complete() writes.
+// The deferred followers and merged gates of the levelized sweep
+// (engine/iterate/sweep_equations.hpp), by hand: which buffers and inverters are deferred and
+// which are kept, the roots and flips their readers read, a kept follower's operation turned by
+// its chain, which gates merge into which hosts and over which leaves, the hosts' tables, and the
+// values complete() writes.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -90,6 +92,75 @@ TEST(SweepEquations, CompleteWritesEachDeferredFollowerFromItsRoot) {
       EXPECT_EQ(s[f.id("k")], 7u);
       EXPECT_EQ(s[f.id("o")], 7u);
     }
+  }
+}
+
+// g1 merges into g2 and g2 into h (leaves d, c, a, b); x1, read through the inverter i1, into p
+// (leaves c, a, e); of r's two gates only w1 fits (w2 would make five leaves); k1 is read by a
+// flip-flop, so kept; u has no reader, so it is deferred with no host; t is read by v twice, once
+// inverted (nt), so v = t | !t is 1 over the leaves a and b (padded to two).
+constexpr const char* kMerges =
+    "INPUT(a)\nINPUT(b)\nINPUT(c)\nINPUT(d)\nINPUT(e)\n"
+    "OUTPUT(h)\nOUTPUT(p)\nOUTPUT(r)\nOUTPUT(s)\nOUTPUT(v)\n"
+    "g1 = AND(a, b)\ng2 = OR(c, g1)\nh = NAND(g2, d)\n"
+    "x1 = XOR(a, e)\ni1 = NOT(x1)\np = AND(i1, c)\n"
+    "w1 = AND(a, b)\nw2 = AND(c, d)\nr = OR(w1, w2, e)\n"
+    "k1 = AND(a, c)\nq = DFF(k1)\ns = OR(k1, q)\n"
+    "u = NAND(a, b)\n"
+    "t = AND(a, b)\nnt = NOT(t)\nv = OR(t, nt)\n";
+
+TEST(SweepEquations, MergesTheGatesThatOneGateReads) {
+  Fixture f{test::parse_or_fail(kMerges, "bench")};
+  const SweepEquations eq(f.net, f.prog, true);
+  for (const char* name : {"g1", "g2", "x1", "i1", "w1", "u", "t", "nt"})
+    EXPECT_TRUE(eq.deferred(f.id(name))) << name;
+  for (const char* name : {"h", "p", "r", "w2", "k1", "s", "v"})
+    EXPECT_FALSE(eq.deferred(f.id(name))) << name;
+  EXPECT_EQ(eq.deferred_count(), 8u);
+  EXPECT_EQ(f.arg_names(eq, "h"), (std::vector<std::string>{"d", "c", "a", "b"}));
+  EXPECT_EQ(f.arg_names(eq, "p"), (std::vector<std::string>{"c", "a", "e"}));
+  EXPECT_EQ(f.arg_names(eq, "r"), (std::vector<std::string>{"w2", "e", "a", "b"}));
+  EXPECT_EQ(f.arg_names(eq, "v"), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(f.arg_names(eq, "s"), (std::vector<std::string>{"k1", "q"}));
+  for (const char* name : {"h", "p", "r", "v"}) {
+    EXPECT_TRUE(eq.hosts(f.id(name))) << name;
+    EXPECT_TRUE(eq.needs_table(f.id(name))) << name;
+  }
+  EXPECT_FALSE(eq.hosts(f.id("s")));
+  EXPECT_FALSE(eq.needs_table(f.id("s")));
+  EXPECT_FALSE(eq.root(f.id("g1")));  // a merged gate is no follower
+  // The tables over the leaves, bit sum(leaf_i << i), written out (index bits past the leaves
+  // repeat the first: their values there are those with the first leaf's).
+  auto bit = [](unsigned index, unsigned i) { return (index >> i) & 1u; };
+  for (unsigned index = 0; index < 16; ++index) {
+    const unsigned d = bit(index, 0), c = bit(index, 1), a = bit(index, 2), b = bit(index, 3);
+    EXPECT_EQ((*eq.table(f.id("h")) >> index) & 1, ((c | (a & b)) & d) ^ 1) << index;
+    const unsigned pc = bit(index, 0), pa = bit(index, 1), pe = bit(index, 2);
+    EXPECT_EQ((*eq.table(f.id("p")) >> index) & 1, ((pa ^ pe) ^ 1) & pc) << index;
+    const unsigned rw2 = bit(index, 0), re = bit(index, 1), ra = bit(index, 2), rb = bit(index, 3);
+    EXPECT_EQ((*eq.table(f.id("r")) >> index) & 1, (ra & rb) | rw2 | re) << index;
+    EXPECT_EQ((*eq.table(f.id("v")) >> index) & 1, 1u) << index;
+  }
+}
+
+// From every assignment of the inputs and the register, the state every node's equation gives;
+// complete() writes each deferred node's value there from the others' (g2 after g1, nt after t).
+TEST(SweepEquations, CompleteWritesTheMergedGates) {
+  Fixture f{test::parse_or_fail(kMerges, "bench")};
+  const SweepEquations eq(f.net, f.prog, true);
+  std::vector<VarId> free(f.net.inputs().begin(), f.net.inputs().end());
+  free.push_back(*f.net.find("q"));
+  for (unsigned bits = 0; bits < (1u << free.size()); ++bits) {
+    State want(f.net.var_count(), 0);
+    for (std::size_t i = 0; i < free.size(); ++i) want[free[i].index()] = (bits >> i) & 1u;
+    // Acyclic: as many passes as nodes settle it.
+    for (std::size_t pass = 0; pass < f.net.nodes().size(); ++pass)
+      for (VarId v : f.net.nodes()) want[v.index()] = f.prog.eval(v.index(), want.data(), nullptr);
+    State got = want;
+    for (VarId v : f.net.nodes())
+      if (eq.deferred(v.index())) got[v.index()] = 7;
+    eq.complete(got.data());
+    EXPECT_EQ(got, want) << bits;
   }
 }
 
