@@ -87,7 +87,7 @@ void LevelizedRun::build_sweep() {
   }
   sweep_ = true;
   eq_.emplace(net_, prog_, options_.defer_internal);
-  // The deferred followers have no position: neither form evaluates them.
+  // The deferred nodes have no position: neither form evaluates them.
   std::vector<std::uint32_t> node_at;
   node_at.reserve(net_.nodes().size() - eq_->deferred_count());
   for (VarId v : net_.nodes())

@@ -17,10 +17,11 @@
 // host, when the host's arguments, each merged gate replaced by its own, number 4 or fewer: the
 // host then reads those (its leaves) through one truth table, in which the merged gates and the
 // chains' flips are composed. Its leaves are never deferred. A gate that nothing reads (no output,
-// no register, no gate) is deferred with no host. Half of the gates of s9234, s13207 and s15850
-// that are not inverters have a single gate reader, and the merge fits most of them: the sweep
-// evaluates one node where it evaluated two or three. The merge takes a network without feedback
-// among its nodes, as the sweep does (a node on a cycle is neither merged nor a host).
+// no register, no gate) is deferred with no host. This defers 41 to 52 % of the gates of s9234,
+// s13207 and s15850 that are not deferred followers (1,045 of 2,049; 1,112 of 2,694; 1,848 of
+// 3,535): the sweep evaluates one node where it evaluated two or three. The merge takes a network
+// without feedback among its nodes, as the sweep does (a node on a cycle is neither merged nor a
+// host).
 #include <cstdint>
 #include <optional>
 #include <vector>
