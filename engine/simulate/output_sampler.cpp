@@ -18,6 +18,7 @@ OutputSampler::OutputSampler(const Network& net) : net_(net) {
     if (k == 0 || k > kMaxNamed) {
       names_begin_.push_back(kNone);
       foldable_ = false;
+      plain_bits_ = false;
       continue;
     }
     names_begin_.push_back(static_cast<std::uint32_t>(names_.size()));
@@ -25,6 +26,7 @@ OutputSampler::OutputSampler(const Network& net) : net_(net) {
       names_.push_back(net.format(o, v));
       one_.push_back(names_.back() == "1" ? 1 : 0);
       foldable_ = foldable_ && names_.back().size() == 1;
+      plain_bits_ = plain_bits_ && one_.back() == v;
     }
   }
 }
@@ -53,7 +55,11 @@ void OutputSampler::fold(const State& state, OutputChecksum& sum) const {
   for (std::size_t begin = 0; begin < n; begin += 64) {
     const std::size_t end = begin + 64 < n ? begin + 64 : n;
     std::uint64_t w = 0;
-    for (std::size_t i = begin; i < end; ++i) w = (w << 1) | one_[names_begin_[i] + state[out_[i]]];
+    if (plain_bits_)
+      for (std::size_t i = begin; i < end; ++i) w = (w << 1) | state[out_[i]];
+    else
+      for (std::size_t i = begin; i < end; ++i)
+        w = (w << 1) | one_[names_begin_[i] + state[out_[i]]];
     w <<= 64 - (end - begin);  // 1..64 outputs in this chunk: the shift is 0..63
     sum.add_chunk(w);
   }

@@ -34,6 +34,10 @@ class OutputSampler {
   std::vector<std::string> names_;          // value names of the named output domains
   std::vector<std::uint8_t> one_;           // per entry of names_: the name is "1"
   bool foldable_ = true;
+  // Every output's domain has no value but 0 and 1, and only 1 is named "1": the bit is the value
+  // itself, which fold() reads without the names (per tact, cachegrind, s13207: 22,335
+  // instructions to 21,862).
+  bool plain_bits_ = true;
   std::string text_;
 };
 

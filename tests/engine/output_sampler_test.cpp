@@ -90,6 +90,29 @@ TEST(OutputSampler, OneCharacterNamesOfThreeValues) {
   EXPECT_EQ(sampler.sample(s), "1x0");
 }
 
+// Two values whose names are "1" and "0" in that order: the bit is the name's, not the value.
+TEST(OutputSampler, ABinaryDomainNamedTheOtherWayFoldsByItsNames) {
+  const Network net = parse_or_fail(
+      "domain swapped = {1, 0}\n"
+      "input a, b : swapped\n"
+      "output a, b\n");
+  OutputSampler sampler(net);
+  ASSERT_TRUE(sampler.foldable());
+  State s = net.first_state();
+  for (Value a = 0; a < 2; ++a)
+    for (Value b = 0; b < 2; ++b) {
+      s[net.outputs()[0].index()] = a;
+      s[net.outputs()[1].index()] = b;
+      OutputChecksum by_text, by_fold;
+      by_text.add(reference_text(net, s));
+      sampler.fold(s, by_fold);
+      EXPECT_EQ(by_fold.value(), by_text.value()) << a << b;
+    }
+  s[net.outputs()[0].index()] = 0;
+  s[net.outputs()[1].index()] = 1;
+  EXPECT_EQ(sampler.sample(s), "10");
+}
+
 TEST(OutputSampler, LongerNamesAreSeparatedAndNotFoldable) {
   const Network net = parse_or_fail(
       "domain k3 = {lo, mid, hi}\n"
