@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "tests/support/test_paths.hpp"
 
@@ -61,33 +62,43 @@ TEST(OutputSampler, SeventyBinaryOutputsFoldAsTheirText) {
   EXPECT_NE(by_fold.value(), OutputChecksum{}.value());
 }
 
+// Every assignment of the outputs, each over its domain: the text is the reference's, and fold()
+// folds what the text's checksum folds.
+void expect_fold_is_the_texts(const Network& net) {
+  OutputSampler sampler(net);
+  ASSERT_TRUE(sampler.foldable());
+  State s = net.first_state();
+  OutputChecksum by_text, by_fold;
+  const auto outs = net.outputs();
+  std::vector<Value> at(outs.size(), 0);
+  for (std::size_t carry = 0; carry < outs.size();) {
+    for (std::size_t i = 0; i < outs.size(); ++i) s[outs[i].index()] = at[i];
+    const std::string ref = reference_text(net, s);
+    EXPECT_EQ(sampler.sample(s), ref);
+    by_text.add(ref);
+    sampler.fold(s, by_fold);
+    ASSERT_EQ(by_fold.value(), by_text.value()) << ref;
+    for (carry = 0; carry < outs.size() && ++at[carry] == net.domain(outs[carry]).size(); ++carry)
+      at[carry] = 0;
+  }
+}
+
+// The sampled text with the outputs at these values.
+std::string text_at(const Network& net, const std::vector<Value>& values) {
+  OutputSampler sampler(net);
+  State s = net.first_state();
+  for (std::size_t i = 0; i < values.size(); ++i) s[net.outputs()[i].index()] = values[i];
+  return sampler.sample(s);
+}
+
 TEST(OutputSampler, OneCharacterNamesOfThreeValues) {
   const Network net = parse_or_fail(
       "domain d3 = {0, 1, x}\n"
       "input a, b : d3\n"
       "node y : d3 = max(a, b)\n"
       "output y, a, b\n");
-  OutputSampler sampler(net);
-  ASSERT_TRUE(sampler.foldable());
-  State s = net.first_state();
-  OutputChecksum by_text, by_fold;
-  for (Value a = 0; a < 3; ++a)
-    for (Value b = 0; b < 3; ++b)
-      for (Value y = 0; y < 3; ++y) {
-        s[net.outputs()[0].index()] = y;
-        s[net.outputs()[1].index()] = a;
-        s[net.outputs()[2].index()] = b;
-        const std::string ref = reference_text(net, s);
-        EXPECT_EQ(sampler.sample(s), ref);
-        by_text.add(ref);
-        sampler.fold(s, by_fold);
-        ASSERT_EQ(by_fold.value(), by_text.value());
-      }
-  // "1x0": only the '1' is a one bit.
-  s[net.outputs()[0].index()] = 1;
-  s[net.outputs()[1].index()] = 2;
-  s[net.outputs()[2].index()] = 0;
-  EXPECT_EQ(sampler.sample(s), "1x0");
+  expect_fold_is_the_texts(net);
+  EXPECT_EQ(text_at(net, {1, 2, 0}), "1x0");  // only the '1' is a one bit
 }
 
 // Two values whose names are "1" and "0" in that order: the bit is the name's, not the value.
@@ -96,21 +107,8 @@ TEST(OutputSampler, ABinaryDomainNamedTheOtherWayFoldsByItsNames) {
       "domain swapped = {1, 0}\n"
       "input a, b : swapped\n"
       "output a, b\n");
-  OutputSampler sampler(net);
-  ASSERT_TRUE(sampler.foldable());
-  State s = net.first_state();
-  for (Value a = 0; a < 2; ++a)
-    for (Value b = 0; b < 2; ++b) {
-      s[net.outputs()[0].index()] = a;
-      s[net.outputs()[1].index()] = b;
-      OutputChecksum by_text, by_fold;
-      by_text.add(reference_text(net, s));
-      sampler.fold(s, by_fold);
-      EXPECT_EQ(by_fold.value(), by_text.value()) << a << b;
-    }
-  s[net.outputs()[0].index()] = 0;
-  s[net.outputs()[1].index()] = 1;
-  EXPECT_EQ(sampler.sample(s), "10");
+  expect_fold_is_the_texts(net);
+  EXPECT_EQ(text_at(net, {0, 1}), "10");
 }
 
 TEST(OutputSampler, LongerNamesAreSeparatedAndNotFoldable) {
