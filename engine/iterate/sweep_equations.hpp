@@ -19,9 +19,9 @@
 // chains' flips are composed. Its leaves are never deferred. A gate that nothing reads (no output,
 // no register, no gate) is deferred with no host. This defers 41 to 52 % of the gates of s9234,
 // s13207 and s15850 that are not deferred followers (1,045 of 2,049; 1,112 of 2,694; 1,848 of
-// 3,535): the sweep evaluates one node where it evaluated two or three. The merge takes a network
-// without feedback among its nodes, as the sweep does (a node on a cycle is neither merged nor a
-// host).
+// 3,535; SweepEquations.DefersOnTheIscasCircuits): the sweep evaluates one node where it evaluated
+// two or three. The merge takes a network without feedback among its nodes, as the sweep does (a
+// node on a cycle is neither merged nor a host).
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -88,7 +88,7 @@ class SweepEquations {
   struct Deferred {
     std::uint32_t node, root_flip;
   };
-  std::vector<Deferred> deferred_;
+  std::vector<Deferred> deferred_;  // filled in the order of nodes(), which is VarId order
   std::vector<std::uint64_t> deferred_bits_;
   // The deferred nodes in an order in which each comes after the deferred nodes it reads.
   std::vector<std::uint32_t> completion_;

@@ -10,6 +10,7 @@
 
 #include "engine/compiled/eval_program.hpp"
 #include "engine/iterate/sweep_equations.hpp"
+#include "netlists/netlist_reader.hpp"
 #include "support/test_paths.hpp"
 
 namespace mvl {
@@ -161,6 +162,31 @@ TEST(SweepEquations, CompleteWritesTheMergedGates) {
       if (eq.deferred(v.index())) got[v.index()] = 7;
     eq.complete(got.data());
     EXPECT_EQ(got, want) << bits;
+  }
+}
+
+// What the deferral leaves out of the sweep on three ISCAS-89 circuits (the figures that
+// sweep_equations.hpp and README quote): the followers deferred, and the gates merged or without
+// readers, of those that are no deferred follower.
+TEST(SweepEquations, DefersOnTheIscasCircuits) {
+  MVL_REQUIRE_SHARED();
+  struct Count {
+    const char* circuit;
+    std::size_t nodes, followers, merged;
+  };
+  for (const Count& c : {Count{"s9234", 5597, 3548, 1045}, Count{"s13207", 7951, 5257, 1112},
+                         Count{"s15850", 9772, 6237, 1848}}) {
+    Diagnostics diags;
+    const auto net =
+        load_netlist(test::shared_dir() + "/netlists/iscas89/" + c.circuit + ".bench", diags);
+    ASSERT_TRUE(net) << diags.to_string();
+    const EvalProgram prog(*net);
+    const SweepEquations eq(*net, prog, true);
+    std::size_t followers = 0;
+    for (VarId v : net->nodes()) followers += eq.root(v.index()) ? 1 : 0;
+    EXPECT_EQ(net->nodes().size(), c.nodes) << c.circuit;
+    EXPECT_EQ(followers, c.followers) << c.circuit;
+    EXPECT_EQ(eq.deferred_count() - followers, c.merged) << c.circuit;
   }
 }
 
