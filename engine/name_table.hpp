@@ -32,6 +32,12 @@ class NameTable {
     end_.push_back(static_cast<std::uint32_t>(chars_.size()));
     return true;
   }
+  // For lookups in bulk: the cache lines that operator[](i) reads, its offsets first, then (with
+  // the offsets cached) its characters.
+  void prefetch_offsets(std::size_t i) const { __builtin_prefetch(end_.data() + i - (i != 0)); }
+  void prefetch_chars(std::size_t i) const {
+    __builtin_prefetch(chars_.data() + (i == 0 ? 0 : end_[i - 1]));
+  }
   // The arrays, for the builder's reserve_huge.
   std::string& char_array() { return chars_; }
   std::vector<std::uint32_t>& offset_array() { return end_; }

@@ -22,8 +22,8 @@ SourceLoc Network::loc(VarId v) const {
   auto run = std::upper_bound(file_runs_.begin(), file_runs_.end(), v.index(),
                               [](std::uint32_t i, const FileRun& r) { return i < r.first; });
   if (run != file_runs_.begin()) loc.file = files_[std::prev(run)->file];
-  loc.line = locs_[v.index()].line;
-  loc.column = locs_[v.index()].column;
+  loc.line = locs_.line(v.index());
+  loc.column = locs_.column(v.index());
   return loc;
 }
 

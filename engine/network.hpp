@@ -23,6 +23,7 @@
 #include "engine/ids.hpp"
 #include "engine/name_index.hpp"
 #include "engine/name_table.hpp"
+#include "engine/source_positions.hpp"
 #include "engine/value.hpp"
 
 namespace mvl {
@@ -88,7 +89,7 @@ class Network {
   std::span<const std::uint32_t> fanout_offsets() const { return fanout_begin_; }
   std::size_t max_arity() const { return max_arity_; }
   // The node's block may refuse its arguments (Block::may_fail): check failure() after eval.
-  bool may_fail(VarId node) const { return may_fail_[node.index()] != 0; }
+  bool may_fail(VarId node) const { return may_fail_[node.index()]; }
   // Block::failure of the node's block for its arguments in `state`.
   std::optional<std::string> failure(VarId node, std::span<const Value> state,
                                      std::span<Value> scratch) const {
@@ -112,9 +113,6 @@ class Network {
  private:
   friend class NetworkBuilder;
 
-  struct LineColumn {
-    std::uint32_t line = 0, column = 0;
-  };
   // Variables first..(the next run's first) are in files_[file].
   struct FileRun {
     std::uint32_t first = 0, file = 0;
@@ -125,7 +123,7 @@ class Network {
 
   NameTable names_;
   NameIndex by_name_;  // VarId indices by names_
-  std::vector<LineColumn> locs_;
+  SourcePositions locs_;
   std::vector<std::string> files_;
   std::vector<FileRun> file_runs_;
   std::vector<DomainId> var_domain_;
@@ -146,7 +144,7 @@ class Network {
   std::vector<VarId> arg_ids_;
   std::vector<std::uint32_t> fanout_begin_;  // var_count()+1 entries
   std::vector<VarId> fanout_ids_;
-  std::vector<std::uint8_t> may_fail_;  // by VarId
+  std::vector<bool> may_fail_;  // by VarId
   std::size_t max_arity_ = 0;
 };
 

@@ -8,10 +8,8 @@
 // All problems are collected; the network is built only when there is none.
 #include "engine/network_builder.hpp"
 
+#include "engine/huge_pages.hpp"
 #include "engine/resolve_block.hpp"
-
-#include <sys/mman.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -34,9 +32,13 @@ class SharedBlocks {
   std::optional<std::uint32_t> find(const BlockKind* kind, const Domain* out,
                                     const std::vector<const Domain*>& args,
                                     const std::vector<BlockParam>* params) {
-    key_.assign(reinterpret_cast<const char*>(&kind), sizeof kind);
-    key_.append(reinterpret_cast<const char*>(&out), sizeof out);
-    key_.append(reinterpret_cast<const char*>(args.data()), args.size() * sizeof(const Domain*));
+    // The pointers' own bytes are the key (NOLINTs: sizeof of a pointer is meant).
+    key_.assign(reinterpret_cast<const char*>(&kind),
+                sizeof kind);  // NOLINT(bugprone-sizeof-expression)
+    key_.append(reinterpret_cast<const char*>(&out),
+                sizeof out);  // NOLINT(bugprone-sizeof-expression)
+    key_.append(reinterpret_cast<const char*>(args.data()),
+                args.size() * sizeof(const Domain*));  // NOLINT(bugprone-sizeof-expression)
     if (params)
       for (const auto& p : *params) key_.append(p.text).push_back('\0');
     auto it = blocks_.find(key_);
@@ -50,25 +52,6 @@ class SharedBlocks {
   std::unordered_map<std::string, std::uint32_t> blocks_;
   std::string key_;
 };
-
-// Makes room for `count` elements and asks the kernel for transparent huge pages under them,
-// before they are written: on a VM every fresh 4 kB page costs a fault of about 10 us, so the
-// arrays of a million gates took a third of the load in page faults, where one 2 MB page stands
-// for 512 of them. Small arrays are left alone; a partly used 2 MB page at an array's end keeps at
-// most 2 MB resident that the array does not fill.
-template <class Array>
-void reserve_huge(Array& v, std::size_t count) {
-  v.reserve(count);
-#ifdef MADV_HUGEPAGE
-  const std::size_t bytes = v.capacity() * sizeof(typename Array::value_type);
-  if (bytes < (std::size_t{4} << 20)) return;
-  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-  const auto start = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t first = (start + page - 1) & ~(page - 1),
-                       last = (start + bytes) & ~(page - 1);
-  ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#endif
-}
 
 // For every variable the nodes that read it, each once, by increasing id (registers are
 // evaluated at the tact boundary, not scheduled), with no temporary array: a freed one would stay
@@ -156,7 +139,7 @@ std::uint32_t NetworkBuilder::file_id(const std::string& file) {
 NetworkBuilder::Where NetworkBuilder::var_at(std::size_t var) const {
   auto run = std::upper_bound(file_runs_.begin(), file_runs_.end(), var,
                               [](std::size_t i, const Network::FileRun& r) { return i < r.first; });
-  return Where{std::prev(run)->file, locs_[var].line, locs_[var].column};
+  return Where{std::prev(run)->file, locs_.line(var), locs_.column(var)};
 }
 
 std::uint32_t NetworkBuilder::kind_id(std::string_view kind) {
@@ -174,7 +157,7 @@ void NetworkBuilder::push_var(std::string_view name, DomainId domain, VarKind ki
     names_full_ = true;
     names_.push_back({});
   }
-  locs_.push_back({at.line, at.column});
+  locs_.push_back(at.line, at.column);
   domain_.push_back(domain);
   kinds_.push_back(kind);
   arg_begin_.push_back(static_cast<std::uint32_t>(arg_ids_.size()));
@@ -203,16 +186,49 @@ void NetworkBuilder::grow_index(std::size_t count) {
 }
 
 void NetworkBuilder::push_arg(std::string_view name, const Where& at) {
-  auto id = index_.find(name, [this](std::uint32_t j) -> std::string_view { return names_[j]; });
-  if (!id && indexed_ < names_.size() && names_.back() == name)
-    id = static_cast<std::uint32_t>(names_.size() - 1);
-  if (!id) {
-    unresolved_.push_back(UnresolvedArg{static_cast<std::uint32_t>(arg_ids_.size()),
-                                        static_cast<std::uint32_t>(arg_chars_.size()),
-                                        static_cast<std::uint32_t>(name.size()), at});
-    arg_chars_.append(name);
+  constexpr std::size_t kStep = kLookahead / 3;
+  if (pushed_args_ - resolved_args_ == kLookahead) resolve_arg(resolved_args_ % kLookahead);
+  PendingArg& p = lookahead_[pushed_args_ % kLookahead];
+  p.name.assign(name);
+  p.hash = NameIndex::hash(name);
+  p.arg = static_cast<std::uint32_t>(arg_ids_.size());
+  p.candidate = NameIndex::kNone;
+  p.at = at;
+  index_.prefetch(p.hash);
+  // The older ones a step further: their first slot is cached by now, then their offset.
+  const std::size_t pending = pushed_args_ - resolved_args_;
+  if (pending >= kStep) {
+    PendingArg& q = lookahead_[(pushed_args_ - kStep) % kLookahead];
+    q.candidate = index_.first(q.hash);
+    if (q.candidate != NameIndex::kNone) names_.prefetch_offsets(q.candidate);
   }
-  push_arg(id ? VarId(*id) : VarId());
+  if (pending >= 2 * kStep) {
+    const PendingArg& q = lookahead_[(pushed_args_ - 2 * kStep) % kLookahead];
+    if (q.candidate != NameIndex::kNone) names_.prefetch_chars(q.candidate);
+  }
+  ++pushed_args_;
+  push_arg(VarId());
+}
+
+void NetworkBuilder::resolve_arg(std::size_t k) {
+  const PendingArg& p = lookahead_[k];
+  auto id = index_.find(p.name, p.hash,
+                        [this](std::uint32_t j) -> std::string_view { return names_[j]; });
+  // The last variable's name is indexed with the next variable.
+  if (!id && indexed_ < names_.size() && names_.back() == p.name)
+    id = static_cast<std::uint32_t>(names_.size() - 1);
+  if (id) {
+    arg_ids_[p.arg] = VarId(*id);
+  } else {
+    unresolved_.push_back(UnresolvedArg{p.arg, static_cast<std::uint32_t>(arg_chars_.size()),
+                                        static_cast<std::uint32_t>(p.name.size()), p.at});
+    arg_chars_.append(p.name);
+  }
+  ++resolved_args_;
+}
+
+void NetworkBuilder::resolve_pending_args() {
+  while (resolved_args_ < pushed_args_) resolve_arg(resolved_args_ % kLookahead);
 }
 
 void NetworkBuilder::push_arg(VarId id) {
@@ -275,7 +291,7 @@ void NetworkBuilder::add_output(std::string name, const SourceLoc& loc) {
 void NetworkBuilder::reserve(std::size_t vars, std::size_t args, std::size_t name_chars) {
   reserve_huge(names_.offset_array(), vars);
   reserve_huge(names_.char_array(), name_chars);
-  reserve_huge(locs_, vars);
+  locs_.reserve(vars);
   reserve_huge(domain_, vars);
   reserve_huge(kinds_, vars);
   reserve_huge(equations_, vars);
@@ -387,6 +403,7 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   // 0. A node defined several times in a domain with a resolution has several drivers.
   // 1. Unique names; ids in order of declaration. The names were indexed as they were added;
   //    duplicates are rare: the names are indexed again, reporting, only when there is one.
+  resolve_pending_args();
   while (indexed_ < names_.size()) index_next_name();
   bool unique = !duplicate_;
   if (node_twice_) {
@@ -556,12 +573,11 @@ std::optional<Network> NetworkBuilder::build(Diagnostics& diags) {
   net.file_runs_ = std::move(file_runs_);
   net.var_domain_ = std::move(domain_);
   net.kinds_ = std::move(kinds_);
-  reserve_huge(net.may_fail_, n);
-  net.may_fail_.assign(n, 0);
+  net.may_fail_.assign(n, false);
   for (std::size_t i = 0; i < n; ++i)
     if (net.block_ids_[i] != Network::kNoBlock &&
         net.block(VarId(static_cast<std::uint32_t>(i))).may_fail())
-      net.may_fail_[i] = 1;
+      net.may_fail_[i] = true;
 
   // 5. Fanouts.
   lay_out_fanouts(net.nodes_, net.arg_begin_, net.arg_ids_, net.fanout_begin_, net.fanout_ids_);

@@ -7,6 +7,7 @@
 // to its variable id as it is added when its name is defined already (only the others keep a name
 // and a location), and the per-variable and argument arrays become the network's, so that a
 // million gates load in well under a second.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -124,9 +125,13 @@ class NetworkBuilder {
   // Appends a variable's name (indexed with the next variable or by build()), kind, domain and
   // location (the per-variable arrays the network takes over), with no arguments yet.
   void push_var(std::string_view name, DomainId domain, VarKind kind, const Where& at);
-  // Appends an argument of the last variable, resolved now when its name is defined already.
+  // Appends an argument of the last variable, resolved a few arguments later (lookahead_) when
+  // its name is defined by then, else by build().
   void push_arg(std::string_view name, const Where& at);
   void push_arg(VarId id);
+  // Resolves the argument in lookahead_ slot k: its id, or an entry of unresolved_.
+  void resolve_arg(std::size_t k);
+  void resolve_pending_args();
   // Adds names_[indexed_] to index_ (the first definition of a name keeps it).
   void index_next_name();
   // Sizes index_ for `count` names and indexes the first indexed_ names again.
@@ -157,7 +162,7 @@ class NetworkBuilder {
   // By variable, moved into the network by build().
   NameTable names_;
   bool names_full_ = false;  // a name was left out: NameTable::kMaxChars (reported by build())
-  std::vector<Network::LineColumn> locs_;
+  SourcePositions locs_;
   std::vector<Network::FileRun> file_runs_;
   std::vector<DomainId> domain_;
   std::vector<VarKind> kinds_;
@@ -167,7 +172,21 @@ class NetworkBuilder {
   std::vector<std::uint32_t> arg_begin_{0};
   std::vector<VarId> arg_ids_;
   std::vector<UnresolvedArg> unresolved_;  // by increasing arg
-  std::string arg_chars_;                  // names of unresolved_
+  // The arguments added last, not resolved yet. A lookup in a big network is three cache misses
+  // one after the other (the name's slot in index_, the id's offset in names_, the characters),
+  // so each argument's lookup is started kLookahead arguments ahead and taken one step further
+  // every kLookahead / 3 arguments, prefetching what the next step reads (the .bench load of 10^7
+  // gates spent 40 % of its time in these misses).
+  static constexpr std::size_t kLookahead = 16;
+  struct PendingArg {
+    std::string name;  // a copy: a reader's names need not outlive add_var
+    std::size_t hash = 0;
+    std::uint32_t arg = 0, candidate = 0;  // into arg_ids_; the id in the name's first slot
+    Where at;
+  };
+  std::array<PendingArg, kLookahead> lookahead_;
+  std::size_t pushed_args_ = 0, resolved_args_ = 0;  // by push_arg(name), ever
+  std::string arg_chars_;                            // names of unresolved_
   // The names by first definition: names_[0, indexed_) as variables are added (the last one is
   // added with the next), in a table sized for index_room_ names; whether some name was defined
   // twice (node_twice_: by two nodes).

@@ -10,7 +10,14 @@
 namespace mvl {
 
 TextLexer::TextLexer(std::string_view text, std::string file, LexerRules rules)
-    : text_(text), file_(std::move(file)), rules_(rules) {
+    : text_(text), file_(std::move(file)) {
+  for (int b = 0; b < 256; ++b) {
+    const auto byte = static_cast<unsigned char>(b);
+    if (rules.is_word_byte(byte))
+      class_[byte] = kWord;
+    else if (rules.punct.find(static_cast<char>(byte)) != std::string_view::npos)
+      class_[byte] = kPunct;
+  }
   scan();
 }
 
@@ -58,15 +65,12 @@ void TextLexer::scan() {
     current_.text = {};
     return;
   }
-  if (rules_.is_word_byte(byte)) {
-    while (pos_ < text_.size() && rules_.is_word_byte(static_cast<unsigned char>(text_[pos_])))
-      ++pos_;
+  if (class_[byte] == kWord) {
+    while (pos_ < text_.size() && class_[static_cast<unsigned char>(text_[pos_])] == kWord) ++pos_;
     current_.kind = TokenKind::word;
   } else {
     ++pos_;
-    current_.kind = rules_.punct.find(static_cast<char>(byte)) != std::string_view::npos
-                        ? TokenKind::punct
-                        : TokenKind::invalid;
+    current_.kind = class_[byte] == kPunct ? TokenKind::punct : TokenKind::invalid;
   }
   current_.text = text_.substr(start, pos_ - start);
 }

@@ -5,6 +5,7 @@
 // word and which are punctuation is the reader's choice (LexerRules); any other byte is an
 // `invalid` token of its own, which a parser reports as "expected ..., found byte 0x07". The lexer
 // never fails and never allocates per token: token texts are views into the input.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -59,9 +60,13 @@ class TextLexer {
  private:
   void scan();
 
+  // What each byte starts: a word, a punctuation token, or an invalid one. From the rules, once:
+  // a call through is_word_byte for every byte of a word was a twentieth of a .bench load.
+  enum ByteClass : std::uint8_t { kInvalid, kWord, kPunct };
+
   std::string_view text_;
   std::string file_;
-  LexerRules rules_;
+  std::array<ByteClass, 256> class_{};
   std::size_t pos_ = 0;
   std::uint32_t line_ = 1;
   std::size_t line_start_ = 0;

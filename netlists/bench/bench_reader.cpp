@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 
 #include "engine/network_builder.hpp"
 #include "netlists/netlist_reader.hpp"
@@ -28,11 +27,14 @@ bool is_bench_word_byte(unsigned char b) {
 
 constexpr LexerRules kRules{&is_bench_word_byte, "(),="};
 
+// a == b but for the case of a's ASCII letters (b is in lower case; std::tolower, a call per
+// byte that asks the locale, was a fiftieth of a .bench load).
 bool iequal(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != static_cast<unsigned char>(b[i]))
-      return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const char c = a[i] >= 'A' && a[i] <= 'Z' ? static_cast<char>(a[i] - 'A' + 'a') : a[i];
+    if (c != b[i]) return false;
+  }
   return true;
 }
 

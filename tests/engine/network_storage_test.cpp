@@ -15,13 +15,14 @@
 #include "engine/name_index.hpp"
 #include "engine/name_table.hpp"
 #include "engine/network_builder.hpp"
+#include "engine/source_positions.hpp"
 #include "netlists/bench/bench_reader.hpp"
 #include "support/strict_bus.hpp"
 
 namespace mvl {
 namespace {
 
-EquationSpec eq(const char* kind, std::vector<std::string> args) {
+EquationSpec eq(const char* kind, const std::vector<std::string>& args) {
   EquationSpec e;
   e.kind = kind;
   for (auto& a : args) e.args.push_back({a, {}});
@@ -45,11 +46,11 @@ Network generated(std::size_t nodes) {
   return std::move(*net);
 }
 
-// Filled to the count it was sized for, at the counts where the table size doubles (at most 0.7
-// full: 11 names fit 16 slots, 12 take 32), the index finds every name, no other, and keeps the
-// first id of a name added twice.
+// Filled to the count it was sized for (0.7 full, 16 slots at least), the ids' bits just below
+// and at a power of two (where the hash bits kept above them shift), the index finds every name,
+// no other, and keeps the first id of a name added twice.
 TEST(NetworkStorage, NameIndexFilledToItsSize) {
-  for (std::size_t count : {0, 1, 11, 12, 22, 23, 716, 717, 1433, 1434, 91750, 91751}) {
+  for (std::size_t count : {0, 1, 11, 12, 15, 16, 17, 255, 256, 257, 1433, 1434, 91750, 131072}) {
     std::vector<std::string> names(count);
     for (std::size_t i = 0; i < count; ++i) names[i] = "w" + std::to_string(i * 7);
     auto name_of = [&](std::uint32_t i) -> std::string_view { return names[i]; };
@@ -315,6 +316,68 @@ TEST(NetworkStorage, UndefinedArgumentsKeepTheirLocations) {
             "t.bench:2:19: error[E004]: 'nowhere' is used by 'x' but never defined\n"
             "t.bench:4:13: error[E004]: 'gone' is used by 'y' but never defined\n"
             "t.bench:5:12: error[E004]: 'nowhere' is used by 'z' but never defined\n");
+}
+
+// More arguments than the builder looks ahead over (NetworkBuilder::kLookahead), so that most
+// are resolved while names are still being added: backward, to the gate being added (indexed only
+// with the next one), forward within and past the look-ahead (resolved by build()), and to
+// itself, each to the variable it names; names never defined reported in order, each at its own
+// line and column.
+TEST(NetworkStorage, ArgumentsResolvedAheadNameTheirVariables) {
+  const int gates = 300;
+  auto v = [&](int i) { return i < 0 || i >= gates ? std::string("a") : "v" + std::to_string(i); };
+  std::string text = "INPUT(a)\n";
+  for (int i = 0; i < gates; ++i)
+    text += v(i) + " = AND(" + v(i - 1) + ", " + v(i + 1) + ", " + v(i + 40) + ", " + v(i) + ", " +
+            v(i + 3) + ")\n";
+  Diagnostics diags;
+  auto net = read_bench(text, "t.bench", diags);
+  ASSERT_TRUE(net) << diags.to_string();
+  for (int i = 0; i < gates; ++i) {
+    const auto id = net->find(v(i));
+    ASSERT_TRUE(id) << i;
+    std::vector<std::string> names;
+    for (VarId arg : net->args(*id)) names.emplace_back(net->name(arg));
+    EXPECT_EQ(names, (std::vector<std::string>{v(i - 1), v(i + 1), v(i + 40), v(i), v(i + 3)}))
+        << i;
+  }
+
+  std::string wrong = "INPUT(a)\n";
+  std::string expected;
+  for (int i = 0; i < gates; ++i) {
+    const std::string head = v(i) + " = AND(" + v(i - 1) + ", ";
+    if (i % 13 == 0) {
+      wrong += head + "none" + std::to_string(i) + ", " + v(i + 2) + ")\n";
+      expected += "t.bench:" + std::to_string(i + 2) + ":" + std::to_string(head.size() + 1) +
+                  ": error[E004]: 'none" + std::to_string(i) + "' is used by '" + v(i) +
+                  "' but never defined\n";
+    } else {
+      wrong += head + v(i + 2) + ")\n";
+    }
+  }
+  Diagnostics errors;
+  EXPECT_FALSE(read_bench(wrong, "t.bench", errors));
+  EXPECT_EQ(errors.to_string(), expected);
+}
+
+// Columns past what 16 bits hold are kept aside and read back exactly, by the network too.
+TEST(NetworkStorage, SourcePositionsKeepWideColumns) {
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>> at{
+      {1, 1}, {2, 65534}, {3, 65535}, {4, 70000}, {5, 7}, {6, UINT32_MAX}, {UINT32_MAX, 65536}};
+  SourcePositions positions;
+  for (const auto& [line, column] : at) positions.push_back(line, column);
+  ASSERT_EQ(positions.size(), at.size());
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    EXPECT_EQ(positions.line(i), at[i].first) << i;
+    EXPECT_EQ(positions.column(i), at[i].second) << i;
+  }
+  const std::string text =
+      "INPUT(a)\n" + std::string(70000, ' ') + "x = NOT(a)\n   y = NOT(x)\nOUTPUT(y)\n";
+  Diagnostics diags;
+  auto net = read_bench(text, "t.bench", diags);
+  ASSERT_TRUE(net) << diags.to_string();
+  EXPECT_EQ(net->loc(*net->find("x")).to_string(), "t.bench:2:70001");
+  EXPECT_EQ(net->loc(*net->find("y")).to_string(), "t.bench:3:4");
 }
 
 using test::strict_bus;
