@@ -5,10 +5,10 @@
 // and take the value of their own next-state equation at the tact boundary; within a tact they
 // are fixed like inputs, so the equations of system (2) are those of the nodes alone. Arguments
 // and fanouts are compressed arrays (CSR) indexed by VarId. Built once by NetworkBuilder,
-// immutable afterwards. A gate costs about 70 bytes, its net included: the names in one array
-// (name_table.hpp) with a flat index over them, a line and column per variable (the file per run
-// of variables), a block id, and one block object for all the nodes whose blocks would be equal
-// (Block::shareable).
+// immutable afterwards. A gate costs about 65 bytes, its net included: the names in one array
+// (name_table.hpp) with a flat index over them, a line and column per variable
+// (source_positions.hpp; the file per run of variables), a block id, and one block object for all
+// the nodes whose blocks would be equal (Block::shareable).
 #include <cstdint>
 #include <memory>
 #include <optional>

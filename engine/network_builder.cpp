@@ -1,7 +1,7 @@
 // NetworkBuilder::build: the checks every reader relies on, in this order:
 //   1. names are unique (E003; indexed as the variables were added, again only after a duplicate);
-//   2. every argument and output names a variable (E004, E014; most arguments were resolved as
-//      they were added, the others are resolved here);
+//   2. every argument and output names a variable (E004, E014; most arguments were resolved a
+//      few arguments after they were added, the others are resolved here);
 //   3. every block kind exists (E005) and takes that many arguments (E006);
 //   4. the block's factory accepts the argument and output domains and parameters (E007..E009);
 //   5. the CSR arrays of arguments and fanouts are laid out by VarId.

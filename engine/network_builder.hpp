@@ -96,8 +96,9 @@ class NetworkBuilder {
   struct Where {
     std::uint32_t file = 0, line = 0, column = 0;
   };
-  // An argument naming no variable yet when it was added (a name defined further on): build()
-  // resolves it. Its name is arg_chars_[begin, begin + size); its location is kept for E004.
+  // An argument naming no variable yet when it was looked up (a name defined further on):
+  // build() resolves it. Its name is arg_chars_[begin, begin + size); its location is kept for
+  // E004.
   struct UnresolvedArg {
     std::uint32_t arg = 0;  // into arg_ids_
     std::uint32_t begin = 0, size = 0;

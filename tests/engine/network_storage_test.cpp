@@ -1,7 +1,8 @@
 // The compact storage of a Network: the names in one array, the flat name index, locations as file
 // runs, register initial values by register, and blocks shared between nodes of one kind and
-// domains, which compute what a block of their own computed; arguments resolved as they are added
-// or at build(), whatever the order of the definitions, to the same network.
+// domains, which compute what a block of their own computed; arguments resolved while names are
+// added (a few arguments later) or at build(), whatever the order of the definitions, to the same
+// network.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -256,10 +257,10 @@ std::map<std::string, std::uint32_t> definition_lines(const std::string& text) {
   return lines;
 }
 
-// Backward references (resolved as they are added, the gate just before included, which is
-// indexed only with the next one), forward references (resolved by build()), a self loop and a
-// loop of two: the file in order, reversed and interleaved gives the same network by name, and
-// every variable is at the line and column where it is defined.
+// Backward references (resolved against the names added before them, the gate just before
+// included, which is indexed only with the next one), forward references (resolved by build()), a
+// self loop and a loop of two: the file in order, reversed and interleaved gives the same network
+// by name, and every variable is at the line and column where it is defined.
 TEST(NetworkStorage, ArgumentsResolveTheSameInAnyOrder) {
   const std::vector<std::string> gates = {
       "g1 = NAND(a, b)", "g2 = NOT(g1)",        "g3 = AND(g2, g1, a)", "s = OR(s, g3)",
@@ -302,7 +303,7 @@ TEST(NetworkStorage, ArgumentsResolveTheSameInAnyOrder) {
 }
 
 // Arguments never defined are reported at their own line and column, in order, between
-// arguments resolved as they were added and one resolved by build().
+// arguments that name what was defined before them and one resolved by build().
 TEST(NetworkStorage, UndefinedArgumentsKeepTheirLocations) {
   const std::string text =
       "INPUT(a)\n"
@@ -384,7 +385,7 @@ using test::strict_bus;
 
 // A node defined twice becomes the resolution of drivers bus#1 and bus#2: the readers added
 // before the first definition (resolved by build()), between the two (resolved to the first
-// driver as they were added) and after it all read the resolution.
+// driver when looked up) and after it all read the resolution.
 TEST(NetworkStorage, ReadersOfANodeWithTwoDriversReadItsResolution) {
   NetworkBuilder b;
   Diagnostics diags;
