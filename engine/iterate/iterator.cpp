@@ -42,10 +42,16 @@ std::optional<std::pair<VarId, Value>> Iterator::deferred_root(VarId v) const {
   return std::pair(r->root, r->flip);
 }
 
-std::optional<std::span<const std::uint32_t>> Iterator::changed_nodes() const {
-  if (!sweeps() || levelized_->counts_written()) return std::nullopt;
-  return levelized_->touched();
+void Iterator::watch(std::span<const VarId> vars) {
+  if (levelized_) levelized_->watch(vars);
 }
+
+std::optional<std::span<const std::uint32_t>> Iterator::changed_watched() const {
+  if (!lists_changes() || !levelized_->watching()) return std::nullopt;
+  return levelized_->watched_changed();
+}
+
+bool Iterator::lists_changes() const { return sweeps() && !levelized_->counts_written(); }
 
 const EvalProgram* Iterator::program() const {
   return levelized_ ? &levelized_->program() : nullptr;

@@ -99,10 +99,15 @@ class Iterator {
   // Whether the levelized trace runs as one sweep in rank order (levelized_run.hpp: an acyclic
   // network, no block that may refuse, no observer).
   bool sweeps() const;
-  // The nodes the last run changed (one may have changed back), when the run kept that list: the
-  // levelized trace's sweep in its sparse form. nullopt otherwise (a dense sweep writes every
-  // count instead, other traces keep no list).
-  std::optional<std::span<const std::uint32_t>> changed_nodes() const;
+  // Asks the runs from the next on to list the changes of these variables apart (for the
+  // Simulator, the sources of its copy registers), where they can: the levelized trace's sweep.
+  void watch(std::span<const VarId> vars);
+  // The watched variables the last run changed (one may have changed back), when the run kept
+  // that list: the levelized trace's sweep in its sparse form, after watch(). nullopt otherwise
+  // (a dense sweep writes every count instead, other traces keep no list).
+  std::optional<std::span<const std::uint32_t>> changed_watched() const;
+  // Whether the last run kept that list, or would have, had any variable been watched.
+  bool lists_changes() const;
   // Writes the values that the last run left unwritten (IterationOptions::defer_internal) into
   // state, a state that run gave; nothing for the other runs.
   void complete(State& state) const;

@@ -34,6 +34,15 @@ void set_bit(std::uint64_t* words, std::uint32_t k) {
   words[k >> 6] |= std::uint64_t{1} << (k & 63);
 }
 
+// std::popcount without the popcnt instruction, which the x86-64 baseline lacks: GCC makes it a
+// call into libgcc (2 % of s15850's tacts, perf).
+std::uint64_t ones(std::uint64_t x) {
+  x -= (x >> 1) & 0x5555555555555555u;
+  x = (x & 0x3333333333333333u) + ((x >> 2) & 0x3333333333333333u);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fu;
+  return (x * 0x0101010101010101u) >> 56;
+}
+
 }  // namespace
 
 LevelizedRun::LevelizedRun(const Network& net, const std::vector<std::uint32_t>& ranks,
@@ -144,13 +153,18 @@ void LevelizedRun::build_sparse() {
       g.table |= ((r.table >> (index & ((1u << r.arity) - 1))) & 1u) << index;
     for (std::size_t i = 0; i < 4; ++i) g.arg[i] = r.arg[i < r.arity ? i : 0];
   }
-  step_bits_.assign(rank_end_.size() / 64 + 1, 0);
-  if (deferral) return build_reach_through_deferred(pos);
-  std::vector<std::uint32_t> rank_index(node_at.size(), 0);
-  for (std::uint32_t p = 0, k = 0; p < node_at.size(); ++p) {
-    while (rank_end_[k] <= p) ++k;
-    rank_index[p] = k;
+  seen_bits_.assign(sweep_bits_.size(), 0);
+  for (std::uint32_t k = 0, begin = 0; k < rank_end_.size(); begin = rank_end_[k++]) {
+    const std::uint32_t last_word = (rank_end_[k] - 1) >> 6;
+    for (std::uint32_t w = begin >> 6; w <= last_word; ++w) {
+      const std::uint32_t from = std::max(begin, w * 64) - w * 64;
+      const std::uint32_t to = std::min(rank_end_[k], w * 64 + 64) - w * 64;
+      const std::uint64_t below_to = to == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << to) - 1;
+      rank_segments_.push_back(
+          {below_to & ~((std::uint64_t{1} << from) - 1), w, w == last_word ? 1u : 0u});
+    }
   }
+  if (deferral) return build_reach_through_deferred(pos);
   // By variable: for a follower, 2 | its flip (its value with its argument at 0); 0 otherwise.
   std::vector<std::uint8_t> follows(net_.var_count(), 0);
   for (VarId v : net_.nodes())
@@ -177,7 +191,7 @@ void LevelizedRun::build_sparse() {
           continue;
         }
         const std::uint32_t composed = flip ^ (follows[f.index()] & 1u);
-        followers_.push_back({f.index(), rank_index[q] << 1 | composed});
+        followers_.push_back({f.index(), q << 2 | composed});
         stack.emplace_back(f.index(), composed);
       }
     }
@@ -187,6 +201,33 @@ void LevelizedRun::build_sparse() {
   }
   gates_.back().follow = static_cast<std::uint32_t>(followers_.size());
   gates_.back().reach = static_cast<std::uint32_t>(reach_pos_.size());
+}
+
+void LevelizedRun::watch(std::span<const VarId> vars) {
+  watching_ = true;
+  watched_.clear();
+  for (VarId v : vars) watched_.push_back(v.index());
+  if (sparse_built_) flag_watched();
+}
+
+// The nodes among the watched variables (the others never change in a run) are flagged where the
+// scan evaluates them: in their Gate, or in the list of followers they are in.
+void LevelizedRun::flag_watched() {
+  std::vector<bool> watched(net_.var_count(), false);
+  for (std::uint32_t v : watched_) watched[v] = true;
+  std::size_t flagged = 0;
+  for (std::size_t p = 0; p + 1 < gates_.size(); ++p) {
+    Gate& g = gates_[p];
+    g.table = watched[g.node] ? g.table | kWatched : g.table & ~kWatched;
+    flagged += watched[g.node] ? 1 : 0;
+  }
+  for (Follower& e : followers_) {
+    e.pos_flip = watched[e.node] ? e.pos_flip | 2u : e.pos_flip & ~2u;
+    flagged += watched[e.node] ? 1 : 0;
+  }
+  // One more: the scan writes every change there, and counts the watched ones.
+  watched_changed_.assign(flagged + 1, 0);
+  watched_count_ = 0;
 }
 
 // With deferred followers the few that are kept are scanned like the other nodes, without lists
@@ -280,7 +321,10 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
     std::fill(r.changes.begin(), r.changes.end(), 0);
     counts_written_ = false;
   }
-  if (!sparse_built_) build_sparse();
+  if (!sparse_built_) {
+    build_sparse();
+    flag_watched();
+  }
   std::uint64_t* const bits = sweep_bits_.data();
   bool follow = changed != nullptr;
   if (changed == nullptr) {
@@ -314,36 +358,31 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
   Value* const scratch = scratch_.data();
   std::uint32_t* const changes = r.changes.data();
   const Gate* const gates = gates_.data();
-  const std::uint32_t* const rank_end = rank_end_.data();
   // What a change makes pending: its readers' positions (by variable), or with the followers
   // those of the readers that are not followers, its own and its followers' (by position).
   const std::uint32_t* const fan_begin = net_.fanout_offsets().data();
   const std::uint32_t* const pend_pos = kByPosition ? reach_pos_.data() : fan_pos_.data();
   const Follower* const followers = followers_.data();
-  std::uint64_t* const step_bits = step_bits_.data();
+  std::uint64_t* const seen_bits = seen_bits_.data();
   std::size_t touched = touched_count_;
   std::uint32_t* const touched_at = touched_.data();
-  std::uint64_t evaluations = 0;
-  std::uint32_t rank = 0;         // into rank_end_: the rank of the last evaluation by the scan
-  std::uint32_t end_of_rank = 0;  // its rank_end_, 0 before the first
+  std::size_t watched = watched_count_;
+  std::uint32_t* const watched_at = watched_changed_.data();
   // Readers sit at higher positions than what they read, so one upward scan settles the tact.
-  for (std::size_t w = 0; w < words; ++w) {
-    std::uint64_t word = bits[w];
-    bits[w] = 0;
+  // The loop counts nothing (the evaluations and steps are counted from seen_bits_ after it):
+  // it needs more registers than there are, and what does not fit costs a load and a store.
+  const auto end_base = static_cast<std::uint32_t>(words * 64);
+  for (std::uint32_t base = 0; base != end_base; base += 64) {
+    std::uint64_t word = bits[base >> 6];
+    bits[base >> 6] = 0;
+    std::uint64_t seen = word;  // every position of the word pending in this tact
     while (word != 0) {
-      const std::uint32_t p =
-          static_cast<std::uint32_t>(w * 64) + static_cast<std::uint32_t>(std::countr_zero(word));
+      const std::uint32_t p = base + static_cast<std::uint32_t>(std::countr_zero(word));
       word &= word - 1;
       const Gate& g = gates[p];
       const std::uint32_t v = g.node;
-      ++evaluations;
-      if (p >= end_of_rank) {  // the first evaluation of a higher rank
-        while (rank_end[rank] <= p) ++rank;
-        end_of_rank = rank_end[rank];
-        set_bit(step_bits, rank);
-      }
       Value x;
-      if (g.table != kNoTable) [[likely]] {
+      if ((g.table & kByProgram) == 0) [[likely]] {
         const Value index =
             state[g.arg[0]] | state[g.arg[1]] << 1 | state[g.arg[2]] << 2 | state[g.arg[3]] << 3;
         x = (g.table >> index) & 1;
@@ -355,40 +394,66 @@ std::uint64_t LevelizedRun::scan(IterationResult& r) {
       // A node changes at most once in a sweep, and every count starts at zero.
       changes[v] = 1;
       touched_at[touched++] = v;
+      watched_at[watched] = v;
+      watched += (g.table & kWatched) >> 16;
       if constexpr (kFollowers) {
         // Each follower is evaluated here, once: its argument changed only now.
         const Follower* e = followers + g.follow;
         const Follower* const e_end = followers + gates[p + 1].follow;
-        evaluations += static_cast<std::uint64_t>(e_end - e);
         for (; e != e_end; ++e) {
           const std::uint32_t d = e->node;
-          const Value y = x ^ (e->rank_flip & 1);
+          const Value y = x ^ (e->pos_flip & 1);
           const auto c = static_cast<std::uint32_t>(y ^ state[d]);
           state[d] = y;
           changes[d] = c;
           touched_at[touched] = d;
           touched += c;
-          set_bit(step_bits, e->rank_flip >> 1);
+          watched_at[watched] = d;
+          watched += c & (e->pos_flip >> 1);
+          set_bit(seen_bits, e->pos_flip >> 2);
         }
       }
       const std::uint32_t* f = pend_pos + (kByPosition ? g.reach : fan_begin[v]);
       const std::uint32_t* const end =
           pend_pos + (kByPosition ? gates[p + 1].reach : fan_begin[v + 1]);
-      for (; f != end; ++f) set_bit(bits, *f);
-      // Readers in this word join the scan at once; later words are read when reached.
-      word |= bits[w];
-      bits[w] = 0;
+      // Readers in this word join the scan at once, through a register: or'ed into memory and
+      // read back, the word waited for the stores of every change before (run --passes 4, us
+      // per tact, least of 21: s15850 2.92 to 2.59, s13207 3.32 to 3.13, s9234 1.18 to 1.02).
+      // Later words are read when reached.
+      for (; f != end; ++f) {
+        const std::uint32_t q = *f;
+        const std::uint64_t b = std::uint64_t{1} << (q & 63);
+        if ((q & ~63u) == base) {
+          word |= b;
+          seen |= b;
+        } else {
+          bits[q >> 6] |= b;
+        }
+      }
     }
+    seen_bits[base >> 6] |= seen;
   }
   touched_count_ = touched;
-  std::uint64_t steps = 0;
-  for (std::size_t k = 0; k < step_bits_.size(); ++k) {
-    steps += static_cast<std::uint64_t>(std::popcount(step_bits[k]));
-    step_bits[k] = 0;
-  }
+  watched_count_ = watched;
+  // Each position is evaluated at most once, a follower's too (its one list).
+  std::uint64_t evaluations = 0;
+  for (const std::uint64_t seen : seen_bits_) evaluations += ones(seen);
   r.evaluations += evaluations;
-  r.steps += steps;
+  r.steps += count_steps();
   return evaluations;
+}
+
+// Branch-free: which ranks the tact reached is as good as random.
+std::uint64_t LevelizedRun::count_steps() {
+  const std::uint64_t* const seen = seen_bits_.data();
+  std::uint64_t steps = 0, any = 0;
+  for (const RankSegment& s : rank_segments_) {
+    any |= seen[s.word] & s.mask;
+    steps += static_cast<std::uint64_t>(any != 0) & s.last;
+    any &= std::uint64_t{s.last} - 1;
+  }
+  std::fill(seen_bits_.begin(), seen_bits_.end(), 0);
+  return steps;
 }
 
 std::uint32_t LevelizedRun::next_rank(std::uint32_t from) const {

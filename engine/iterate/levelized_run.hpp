@@ -44,7 +44,18 @@ class LevelizedRun {
   // The variables whose change count the last run raised from zero (to reset them cheaply);
   // after a dense sweep, none: the next run writes or clears every node's count itself.
   std::span<const std::uint32_t> touched() const { return {touched_.data(), touched_count_}; }
-  void clear_touched() { touched_count_ = 0; }
+  void clear_touched() {
+    touched_count_ = 0;
+    watched_count_ = 0;
+  }
+  // Lists the changes of these variables apart (watched_changed()), from the next run on.
+  void watch(std::span<const VarId> vars);
+  // Of the watched variables, those the last run changed, when it listed its changes (touched()
+  // and counts_written() say when).
+  std::span<const std::uint32_t> watched_changed() const {
+    return {watched_changed_.data(), watched_count_};
+  }
+  bool watching() const { return watching_; }
   // The last sweep was dense (touched() lists none of what it changed).
   bool counts_written() const { return counts_written_; }
   const EvalProgram& program() const { return prog_; }
@@ -117,19 +128,29 @@ class LevelizedRun {
   // arguments past its arity repeating the first. Evaluated without the program's switch and
   // argument loop, whose branches the events' order makes unpredictable (run --passes 10, s,
   // medians of 5: s9234 0.360 to 0.341, s13207 0.867 to 0.848, s15850 0.952 to 0.908). Any other
-  // node: kNoTable, by the program.
-  static constexpr std::uint32_t kNoTable = ~std::uint32_t{0};
+  // node: kByProgram, by the program. Above the table's 16 bits, kWatched: the node is watched.
+  static constexpr std::uint32_t kWatched = std::uint32_t{1} << 16;
+  static constexpr std::uint32_t kByProgram = std::uint32_t{1} << 17;
   // With the node's lists of the followers' sweep (below), which end where the next position's
   // begin: read with the gate, they cost no access of their own (per tact, cachegrind, s13207:
   // the scan's L1 misses 1,181 to 1,102 with the lists' offsets by variable moved here).
   struct Gate {
     std::uint32_t node = 0;
-    std::uint32_t table = kNoTable;
+    std::uint32_t table = kByProgram;
     std::uint32_t arg[4] = {};
     std::uint32_t follow = 0, reach = 0;  // into followers_, reach_pos_
   };
   std::vector<std::uint32_t> fan_pos_;
   std::vector<Gate> gates_;
+  // The watched nodes (watch()) and, after a sparse sweep, the first watched_count_ of
+  // watched_changed_ are those it changed: the Simulator's copy registers read them, and a flag
+  // in the node's table lists them as the scan goes, without a test per change (the Simulator's
+  // test of every changed node for copy readers took a fifth of s13207's tacts, perf; run
+  // --passes 4, us per tact, least of 21: s13207 3.28 to 2.88, s15850 2.74 to 2.51).
+  bool watching_ = false;
+  std::vector<std::uint32_t> watched_, watched_changed_;
+  std::size_t watched_count_ = 0;
+  void flag_watched();
   // Followers: the one-argument binary gates (buf, inv). From a solution, a follower changes
   // exactly when its argument does, to the argument's new value (xor its flip); so when a
   // variable changes in a sweep that starts from a solution, its followers take their values at
@@ -137,17 +158,28 @@ class LevelizedRun {
   // the gates of s9234, s13207, s15850 are followers, mostly of other followers). By position,
   // at the Gate's offsets, for those such a sweep evaluates (the nodes that are not followers, and
   // the followers of inputs and registers): the followers reached through chains of followers
-  // (node, rank index << 1 | the flips composed), and the positions its change makes pending,
-  // the readers of it and of those followers that are not followers. Each follower of a node is in
-  // one list.
+  // (node, position << 2 | watched << 1 | the flips composed), and the positions its change
+  // makes pending, the readers of it and of those followers that are not followers. Each
+  // follower of a node is in one list.
   struct Follower {
     std::uint32_t node = 0;
-    std::uint32_t rank_flip = 0;
+    std::uint32_t pos_flip = 0;
   };
   std::vector<Follower> followers_;
   std::vector<std::uint32_t> reach_pos_;
-  // Bit k: the sweep evaluated a node of rank index k (a step), for followers and gates alike.
-  std::vector<std::uint64_t> step_bits_;
+  // Bit p: the sweep evaluated position p (followers and gates alike). The evaluations are
+  // counted from them after the scan, and the steps are the ranks with such a bit, counted over
+  // rank_segments_ (each rank's positions within one word): a test per evaluation for a new rank
+  // mispredicted (per tact, cachegrind, s15850: 52 of the scan's 215 mispredicted branches), and
+  // the counters took registers the scan's loop needs (it spilled them to the stack).
+  std::vector<std::uint64_t> seen_bits_;
+  struct RankSegment {
+    std::uint64_t mask;  // the rank's positions in the word
+    std::uint32_t word;
+    std::uint32_t last;  // 1 in the rank's last segment
+  };
+  std::vector<RankSegment> rank_segments_;
+  std::uint64_t count_steps();
   bool sparse_built_ = false;
   void build_sparse();
   // With deferred followers, by variable: its readers in reach_pos_ (build_reach_through_deferred);

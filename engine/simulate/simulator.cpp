@@ -142,11 +142,15 @@ void Simulator::build_readers() {
       net_.var_count(), copies, [](const auto& c) { return c.first; },
       [](const auto& c) { return c.second; }, readers_begin_, readers_);
   read_by_copy_.assign(net_.var_count() / 64 + 1, 0);
-  for (std::size_t v = 0; v < net_.var_count(); ++v)
-    if (readers_begin_[v + 1] != readers_begin_[v])
-      read_by_copy_[v >> 6] |= std::uint64_t{1} << (v & 63);
+  std::vector<VarId> sources;
+  for (std::uint32_t v = 0; v < net_.var_count(); ++v) {
+    if (readers_begin_[v + 1] == readers_begin_[v]) continue;
+    read_by_copy_[v >> 6] |= std::uint64_t{1} << (v & 63);
+    sources.emplace_back(v);
+  }
   marked_.resize(readers_.size());
   marked_next_.resize(readers_.size());
+  iterator_->watch(sources);
 }
 
 Value Simulator::own_source(std::uint32_t reg) const {
@@ -166,15 +170,18 @@ void Simulator::solve(State state) {
   // next run with what changes then would take the oscillating nodes for settled.
   fresh_ = last_.status != IterationStatus::solved;
   if (clean_) {
-    const auto nodes = it.changed_nodes();
-    if (fresh_ || !nodes || marked_count_ != 0) {
-      clean_ = false;
-    } else {
-      if (readers_begin_.empty()) build_readers();
+    const auto nodes = it.changed_watched();
+    if (!fresh_ && nodes && marked_count_ == 0) {
       const VarId* const changed = changed_.data();
       mark_readers(changed_count_, [changed](std::size_t i) { return changed[i].index(); });
       const std::uint32_t* const node = nodes->data();
       mark_readers(nodes->size(), [node](std::size_t i) { return node[i]; });
+    } else {
+      clean_ = false;
+      // The first run that could list the copies' sources that changed: they are watched from
+      // the next run on.
+      if (!fresh_ && readers_begin_.empty() && &it == &*iterator_ && it.lists_changes())
+        build_readers();
     }
   }
   changed_count_ = 0;

@@ -131,14 +131,15 @@ class Simulator {
   // take 8,500 instructions, 150 L1 misses and 61 mispredicted branches, where the clock of every
   // register took 12,000, 345 and 70). Any other change of the state (set_register,
   // force_unknown, a second settle before the clock, a run that ends without a solution or keeps
-  // no list of the nodes it changed: Iterator::changed_nodes) leaves it unclean until a clock of
-  // every register.
+  // no list of the copies' sources it changed: Iterator::changed_watched) leaves it unclean
+  // until a clock of every register.
   bool clean_ = false;
   std::vector<Copy> marked_;  // one entry a copy register, marked_count_ in use
   std::vector<Value> marked_next_;
   std::size_t marked_count_ = 0;
   // By variable: the copy registers that read it, each with its flip in the top bit (built by the
-  // first clean settle, so that a circuit swept densely does not pay its 4 bytes a variable).
+  // first clean settle whose run lists changes, so that a circuit swept densely does not pay its
+  // 4 bytes a variable; the iterator watches their sources from then on).
   std::vector<std::uint32_t> readers_begin_, readers_;
   static constexpr std::uint32_t kFlipBit = std::uint32_t{1} << 31;
   // Bit v: variable v has copy readers, tested before its offsets (per tact, cachegrind, s13207:

@@ -343,15 +343,16 @@ TEST(Levelized, RerunResetsChangeCounts) {
   for (auto c : other.changes) EXPECT_EQ(c, 0u);
 }
 
-// What the Simulator's clock learns from a run (Iterator::changed_nodes): the nodes the sparse
-// sweep changed, none left out; nothing from the dense sweep (which writes every count instead)
-// or from the buckets and the event trace.
-TEST(Levelized, ChangedNodesAreThoseOfTheSparseSweep) {
+// What the Simulator's clock learns from a run (Iterator::changed_watched): the watched nodes the
+// sparse sweep changed, none left out, whether the scan or a follower's list (y) evaluated them;
+// nothing before watch(), nor from the dense sweep (which writes every count instead) or from the
+// buckets and the event trace.
+TEST(Levelized, ChangedWatchedAreThoseOfTheSparseSweep) {
   Network net = test::parse_or_fail(
       "input a, b\nnode x = and(a, b)\nnode y = not(x)\nnode z = or(a, b)\noutput y, z\n");
   auto names = [&](const Iterator& it) {
     std::set<std::string> s;
-    const auto nodes = it.changed_nodes();
+    const auto nodes = it.changed_watched();
     for (std::uint32_t v : *nodes) s.insert(std::string(net.name(VarId(v))));
     return s;
   };
@@ -360,20 +361,35 @@ TEST(Levelized, ChangedNodesAreThoseOfTheSparseSweep) {
     o.sweep = f;
     return o;
   };
-  Iterator it(net, levelized(net), form(SweepForm::sparse));
-  IterationResult r;
+  const VarId a = *net.find("a"), b = *net.find("b");
+  const VarId x_y[] = {*net.find("x"), *net.find("y")}, z[] = {*net.find("z")};
+  Iterator watch_x_y(net, levelized(net), form(SweepForm::sparse));
+  Iterator watch_z(net, levelized(net), form(SweepForm::sparse));
+  IterationResult r, s;
+  r.state = s.state = net.first_state();
+  watch_x_y.rerun(r);
+  EXPECT_TRUE(watch_x_y.lists_changes());
+  EXPECT_FALSE(watch_x_y.changed_watched().has_value());
+  watch_x_y.watch(x_y);
+  watch_z.watch(z);
   r.state = net.first_state();
-  it.rerun(r);
-  ASSERT_TRUE(it.changed_nodes().has_value());
-  EXPECT_EQ(names(it), (std::set<std::string>{"y"}));  // from 0: y = not(0); x, z stay 0
-  r.state[net.find("a")->index()] = 1;
-  const VarId only_a[] = {*net.find("a")};
-  it.rerun(r, only_a);
-  EXPECT_EQ(names(it), (std::set<std::string>{"z"}));  // x = and(1, 0) stays 0
-  r.state[net.find("b")->index()] = 1;
-  const VarId only_b[] = {*net.find("b")};
-  it.rerun(r, only_b);
-  EXPECT_EQ(names(it), (std::set<std::string>{"x", "y"}));
+  watch_x_y.rerun(r);
+  watch_z.rerun(s);
+  ASSERT_TRUE(watch_x_y.changed_watched().has_value());
+  EXPECT_EQ(names(watch_x_y), (std::set<std::string>{"y"}));  // from 0: y = not(0); x, z stay 0
+  EXPECT_EQ(names(watch_z), (std::set<std::string>{}));
+  r.state[a.index()] = s.state[a.index()] = 1;
+  const VarId only_a[] = {a};
+  watch_x_y.rerun(r, only_a);
+  watch_z.rerun(s, only_a);
+  EXPECT_EQ(names(watch_x_y), (std::set<std::string>{}));  // x = and(1, 0) stays 0
+  EXPECT_EQ(names(watch_z), (std::set<std::string>{"z"}));
+  r.state[b.index()] = s.state[b.index()] = 1;
+  const VarId only_b[] = {b};
+  watch_x_y.rerun(r, only_b);
+  watch_z.rerun(s, only_b);
+  EXPECT_EQ(names(watch_x_y), (std::set<std::string>{"x", "y"}));
+  EXPECT_EQ(names(watch_z), (std::set<std::string>{}));
 
   test::SilentObserver silent;
   IterationOptions observed;
@@ -382,10 +398,12 @@ TEST(Levelized, ChangedNodesAreThoseOfTheSparseSweep) {
   Iterator buckets(net, levelized(net), observed);
   Iterator event(net, Trace::event(net));
   for (Iterator* other : {&dense, &buckets, &event}) {
+    other->watch(z);
     IterationResult o;
     o.state = net.first_state();
     other->rerun(o);
-    EXPECT_FALSE(other->changed_nodes().has_value());
+    EXPECT_FALSE(other->lists_changes());
+    EXPECT_FALSE(other->changed_watched().has_value());
   }
 }
 
