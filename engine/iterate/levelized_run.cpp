@@ -330,9 +330,21 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   if (changed == nullptr) {
     for (std::uint32_t p = 0; p < sweep_nodes_; ++p) set_bit(bits, p);
   } else if (!fan_range_.empty()) {
-    for (VarId v : *changed)
-      for (std::uint32_t k = fan_range_[v.index()].begin; k < fan_range_[v.index()].end; ++k)
-        set_bit(bits, reach_pos_[k]);
+    // The changed variables' ranges are gathered first, in a loop without a branch, so that
+    // their loads overlap, and the empty ones are left out (a flip-flop read by flip-flops
+    // only, or by nothing: 72 of s13207's 669); then the marks (run --passes 4, us per tact,
+    // least of 21: s13207 2.58 to 2.49).
+    if (ranges_.size() < changed->size()) ranges_.resize(changed->size());
+    FanRange* const ranges = ranges_.data();
+    const FanRange* const fan_range = fan_range_.data();
+    const std::uint32_t* const reach = reach_pos_.data();
+    std::size_t n = 0;
+    for (VarId v : *changed) {
+      ranges[n] = fan_range[v.index()];
+      n += ranges[n].begin != ranges[n].end ? 1 : 0;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = ranges[i].begin; k < ranges[i].end; ++k) set_bit(bits, reach[k]);
   } else {
     const auto offsets = net_.fanout_offsets();
     for (VarId v : *changed) {

@@ -188,6 +188,7 @@ class LevelizedRun {
     std::uint32_t begin = 0, end = 0;
   };
   std::vector<FanRange> fan_range_;
+  std::vector<FanRange> ranges_;  // scratch of sweep(): those of the changed variables
   void build_reach_through_deferred(const std::vector<std::uint32_t>& pos);
   // The scan of the sparse sweep, the pending bits set. kByPosition: what a change makes pending
   // is at the Gate's offsets into reach_pos_ (else by variable in fan_pos_); kFollowers: the start

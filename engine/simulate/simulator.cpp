@@ -121,9 +121,16 @@ void Simulator::mark_readers(std::size_t n, const Source& source) {
   const std::uint64_t* const read = read_by_copy_.data();
   Copy* const first = marked_.data();
   Copy* out = first + marked_count_;
+  if (read_.size() < n) read_.resize(n);
+  std::uint32_t* const sources = read_.data();
+  std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t v = source(i);
-    if ((read[v >> 6] >> (v & 63) & 1) == 0) continue;
+    sources[m] = v;
+    m += read[v >> 6] >> (v & 63) & 1;
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::uint32_t v = sources[i];
     for (std::uint32_t k = begin[v], end = begin[v + 1]; k < end; ++k)
       *out++ = {readers[k] & ~kFlipBit, v, readers[k] >> 31};
   }
@@ -150,6 +157,7 @@ void Simulator::build_readers() {
   }
   marked_.resize(readers_.size());
   marked_next_.resize(readers_.size());
+  read_.resize(std::max(changed_.size(), sources.size()));
   iterator_->watch(sources);
 }
 

@@ -146,9 +146,13 @@ class Simulator {
   // L1 misses 1,863 to 1,627).
   std::vector<std::uint64_t> read_by_copy_;
   void build_readers();
-  // Marks the copy registers that read the variables source(i), i < n.
+  // Marks the copy registers that read the variables source(i), i < n. Those with copy readers
+  // are gathered into read_ first, without a branch: whether a changed input or register has
+  // such readers is as good as random (run --passes 4, us per tact, least of 21: s13207 3.15 to
+  // 3.05).
   template <class Source>
   void mark_readers(std::size_t n, const Source& source);
+  std::vector<std::uint32_t> read_;
   // The ordinals of the registers that are no copy (plain, checked, memory), for the clean clock.
   std::vector<std::uint32_t> other_regs_;
   // Active-structure mode: the tracker and the iterator of its ranked trace.
