@@ -332,8 +332,8 @@ void LevelizedRun::sweep(IterationResult& r, const std::span<const VarId>* chang
   } else if (!fan_range_.empty()) {
     // The changed variables' ranges are gathered first, in a loop without a branch, so that
     // their loads overlap, and the empty ones are left out (a flip-flop read by flip-flops
-    // only, or by nothing: 72 of s13207's 669); then the marks (run --passes 4, us per tact,
-    // least of 21: s13207 2.58 to 2.49).
+    // only, or by nothing); then the marks (run --passes 4, us per tact, least of 21: s13207
+    // 2.58 to 2.49).
     if (ranges_.size() < changed->size()) ranges_.resize(changed->size());
     FanRange* const ranges = ranges_.data();
     const FanRange* const fan_range = fan_range_.data();

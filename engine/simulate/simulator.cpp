@@ -157,7 +157,6 @@ void Simulator::build_readers() {
   }
   marked_.resize(readers_.size());
   marked_next_.resize(readers_.size());
-  read_.resize(std::max(changed_.size(), sources.size()));
   iterator_->watch(sources);
 }
 
